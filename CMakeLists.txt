@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.16)
+project(bogie VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BOGIE_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(BOGIE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(BOGIE_BUILD_TESTS "Build the unit tests" ON)
+option(BOGIE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(BOGIE_EIGEN_NAN_INIT "Initialise Eigen matrices with NaN (debugging aid)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Debian's Simbody 3.7 was built WITHOUT NDEBUG, and its StateImpl.h changes layout with NDEBUG:
+# compiling any translation unit with -DNDEBUG crashes in realizeTopology() (simbody issue #701).
+# We therefore strip NDEBUG from every configuration, for all targets, so that no two translation
+# units see different Simbody class layouts. Optimisation (-O2/-O3) is kept.
+foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
+endforeach()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SUNDIALS REQUIRED)
+find_package(Simbody REQUIRED CONFIG)
+find_package(urdfdom REQUIRED CONFIG)   # no version: urdfdom 3.0.1 ships no version file
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
+# Warnings for our own targets (PRIVATE; never leaked to consumers).
+add_library(bogie_warnings INTERFACE)
+target_compile_options(bogie_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+  -Woverloaded-virtual -Wpedantic)
+if(BOGIE_WERROR)
+  target_compile_options(bogie_warnings INTERFACE -Werror)
+endif()
+if(BOGIE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(BOGIE_EIGEN_NAN_INIT)
+  add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_NAN)
+endif()
+
+# Simbody ABI guard (see above): consumers of Simbody get -UNDEBUG explicitly as well.
+add_library(bogie_simbody INTERFACE)
+target_link_libraries(bogie_simbody INTERFACE SimTKsimbody)
+target_compile_options(bogie_simbody INTERFACE -UNDEBUG)
+
+configure_file(include/bogie/version.h.in ${CMAKE_BINARY_DIR}/generated/bogie/version.h @ONLY)
+
+add_subdirectory(src)
+
+if(BOGIE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(examples)

@@ -1,0 +1,28 @@
+#pragma once
+// Internal header of the `bogie` command: each subcommand file registers itself on the app and sets
+// the action to run. The CLI is thin: it parses, calls library functions, prints.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace bogie::cli {
+
+/// The action chosen by the parsed subcommand; returns the process exit code.
+using Action = std::function<int()>;
+
+struct Context {
+    Action action;
+};
+
+void registerTableCommands(CLI::App& app, Context& ctx);
+void registerSimulateCommand(CLI::App& app, Context& ctx);
+/// Registers a subcommand that exists in the interface but is not built yet: it says so and exits
+/// with kExitUsage.
+void registerPlannedCommand(CLI::App& app, Context& ctx, const std::string& name,
+                            const std::string& description, const std::string& issue);
+
+/// Prints the library's warnings to stderr, prefixed "warning: ".
+void printWarning(const std::string& text);
+
+}  // namespace bogie::cli

@@ -1,0 +1,76 @@
+// The `bogie` command-line tool: hunting and curving of the Cooperrider bogie.
+// Subcommands are registered in the cmd_*.cpp files beside this one.
+
+#include <iostream>
+
+#include "bogie/common/errors.h"
+#include "bogie/version.h"
+#include "commands.h"
+
+namespace bogie::cli {
+
+void printWarning(const std::string& text) { std::cerr << "warning: " << text << "\n"; }
+
+void registerPlannedCommand(CLI::App& app, Context& ctx, const std::string& name,
+                            const std::string& description, const std::string& issue) {
+    CLI::App* sub = app.add_subcommand(name, description + " [not built yet]");
+    sub->allow_extras();
+    sub->callback([&ctx, name, issue]() {
+        ctx.action = [name, issue]() {
+            std::cerr << "bogie " << name << ": not built yet in bogie " << BOGIE_VERSION << " ("
+                      << issue << ")\n";
+            return static_cast<int>(kExitUsage);
+        };
+    });
+}
+
+}  // namespace bogie::cli
+
+int main(int argc, char** argv) {
+    using namespace bogie;
+    CLI::App app{
+        "bogie: hunting, critical speeds and curving of the Cooperrider bogie on straight, curved "
+        "and superelevated track.\nSI units throughout. See README.md."};
+    app.set_version_flag("--version", std::string("bogie ") + BOGIE_VERSION);
+    app.require_subcommand(1);
+    cli::Context ctx;
+    cli::registerTableCommands(app, ctx);
+    cli::registerSimulateCommand(app, ctx);
+    cli::registerPlannedCommand(app, ctx, "equilibrium",
+                                "Steady state of a scenario by Newton's method, with sweeps",
+                                "stability-analyses issue");
+    cli::registerPlannedCommand(app, ctx, "eigen",
+                                "Eigenvalues against speed and the linear critical speed",
+                                "stability-analyses issue");
+    cli::registerPlannedCommand(app, ctx, "critical-speed",
+                                "Nonlinear critical speed by adiabatic speed reduction",
+                                "stability-analyses issue");
+    cli::registerPlannedCommand(app, ctx, "sweep", "Critical speeds against curve radius",
+                                "stability-analyses issue");
+    cli::registerPlannedCommand(app, ctx, "compare",
+                                "Multibody model against the hand-derived equations",
+                                "comparison issue");
+    cli::registerPlannedCommand(app, ctx, "plot", "PNG figures of a result folder (gnuplot)",
+                                "stability-analyses issue");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : static_cast<int>(kExitUsage);
+    }
+    try {
+        return ctx.action ? ctx.action() : static_cast<int>(kExitUsage);
+    } catch (const DerailmentError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitDerailment;
+    } catch (const SolverError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitSolverFailure;
+    } catch (const InputError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitInputError;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitInputError;
+    }
+}

@@ -1,0 +1,57 @@
+#include "bogie/common/paths.h"
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "bogie/common/errors.h"
+#include "bogie/version.h"
+
+namespace bogie {
+
+namespace fs = std::filesystem;
+
+bool fileExists(const std::string& path) {
+    struct stat st{};
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string dataDir() {
+    if (const char* env = std::getenv("BOGIE_DATA_DIR")) return env;
+    return std::string(BOGIE_SOURCE_DIR) + "/data";
+}
+
+std::string modelsDir() {
+    if (const char* env = std::getenv("BOGIE_MODELS_DIR")) return env;
+    return std::string(BOGIE_SOURCE_DIR) + "/models";
+}
+
+namespace {
+std::string resolveNamed(const std::string& nameOrPath, const std::string& folder,
+                         const std::string& ext, const std::string& what) {
+    if (fileExists(nameOrPath)) return nameOrPath;
+    const std::string candidate = folder + "/" + nameOrPath + ext;
+    if (nameOrPath.find('/') == std::string::npos && fileExists(candidate)) return candidate;
+    std::string known;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+        if (e.path().extension() == ext) {
+            known += (known.empty() ? "" : ", ") + e.path().stem().string();
+        }
+    }
+    throw InputError(nameOrPath, 0,
+                     "no such " + what + " file, and not a known " + what + " name (known in " +
+                         folder + ": " + (known.empty() ? "none" : known) + ")");
+}
+}  // namespace
+
+std::string resolveTablePath(const std::string& nameOrPath) {
+    return resolveNamed(nameOrPath, dataDir() + "/tables", ".dat", "contact table");
+}
+
+std::string resolveParameterPath(const std::string& nameOrPath) {
+    return resolveNamed(nameOrPath, dataDir() + "/parameters", ".yaml", "parameter set");
+}
+
+}  // namespace bogie

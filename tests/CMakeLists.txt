@@ -1,0 +1,19 @@
+# One GoogleTest executable per module; ctest discovers every TEST.
+function(bogie_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bogie_core bogie_warnings GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    BOGIE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    BOGIE_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
+    BOGIE_EXE="$<TARGET_FILE:bogie>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cpp)
+bogie_add_test(test_cli cli/test_cli_table.cpp)
+add_dependencies(test_cli bogie)
+
+if(BOGIE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

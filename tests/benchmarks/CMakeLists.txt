@@ -1,0 +1,8 @@
+# Benchmarks (Google Benchmark). Not run by ctest; run e.g. ./build/tests/benchmarks/bench_rsgeo.
+find_package(benchmark REQUIRED)
+function(bogie_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bogie_core bogie_warnings benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE BOGIE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endfunction()
+bogie_add_benchmark(bench_rsgeo bench_rsgeo.cpp)

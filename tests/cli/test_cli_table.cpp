@@ -1,0 +1,85 @@
+// End-to-end tests of `bogie table info` and the command skeleton, running the built binary.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/temp_dir.h"
+
+using ::testing::HasSubstr;
+using bogie::test::runCommand;
+
+namespace {
+const std::string kExe = BOGIE_EXE;
+const std::string kDytsi = BOGIE_TEST_DATA_DIR "/tables/report-equivalent.dat";
+}  // namespace
+
+TEST(CliTable, InfoOnDytsi) {
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " table info " + kDytsi, out), 0) << out;
+    EXPECT_THAT(out, HasSubstr("rows: 3402"));
+    EXPECT_THAT(out, HasSubstr("y range: -0.017 m to 0.01701 m, step 1e-05 m"));
+    // "close to 8.7 mm": within the 0.1 mm the issue quotes.
+    const auto pos = out.find("flange contact from y = ");
+    ASSERT_NE(pos, std::string::npos);
+    EXPECT_NEAR(std::stod(out.substr(pos + 24)), 8.7, 0.1);
+    // exactly one warning about column 13
+    const auto first = out.find("warning:");
+    ASSERT_NE(first, std::string::npos);
+    EXPECT_EQ(out.find("warning:", first + 1), std::string::npos);
+    EXPECT_THAT(out, HasSubstr("column 13"));
+}
+
+TEST(CliTable, InfoByNameAndJson) {
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " table info report-equivalent --json", out, false), 0);
+    const auto j = nlohmann::json::parse(out);
+    EXPECT_EQ(j["rows"], 3402);
+    EXPECT_NEAR(j["normal_force_at_0_N"].get<double>(), 66661, 5);
+    EXPECT_NEAR(j["flange_contact_from_m"].get<double>(), 8.7e-3, 0.1e-3);
+    EXPECT_TRUE(j["column13_derived"].get<bool>());
+}
+
+TEST(CliTable, CorruptedFilesFailWithFileAndLine) {
+    bogie::test::TempDir dir;
+    const auto good = bogie::test::readLines(kDytsi);
+    struct Case {
+        const char* name;
+        std::function<void(std::vector<std::string>&)> corrupt;
+        const char* line;
+    };
+    const std::vector<Case> cases = {
+        {"drop-column", [](auto& l) { l[49] = l[49].substr(0, l[49].rfind(' ')); }, ":50:"},
+        {"abc-cell",
+         [](auto& l) {
+             auto p = l[59].find(' ');
+             l[59] = l[59].substr(0, p) + " abc" + l[59].substr(l[59].find(' ', p + 1));
+         },
+         ":60:"},
+        {"swap-rows", [](auto& l) { std::swap(l[69], l[70]); }, ":71:"},
+    };
+    for (const auto& c : cases) {
+        auto lines = good;
+        c.corrupt(lines);
+        const std::string path = dir.file(std::string(c.name) + ".dat");
+        bogie::test::writeLines(path, lines);
+        std::string out;
+        const int rc = runCommand(kExe + " table info " + path, out);
+        EXPECT_NE(rc, 0) << c.name;
+        EXPECT_THAT(out, HasSubstr(path + c.line)) << c.name << ": " << out;
+    }
+}
+
+TEST(CliSkeleton, HelpVersionAndPlannedCommands) {
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " --help", out), 0);
+    for (const char* sub : {"table", "simulate", "equilibrium", "eigen", "critical-speed", "sweep",
+                            "compare", "plot"}) {
+        EXPECT_THAT(out, HasSubstr(sub));
+    }
+    ASSERT_EQ(runCommand(kExe + " --version", out), 0);
+    EXPECT_THAT(out, HasSubstr("bogie 0."));
+    EXPECT_NE(runCommand(kExe + " compare x", out), 0);
+    EXPECT_THAT(out, HasSubstr("not built yet"));
+    EXPECT_NE(runCommand(kExe + " no-such-command", out), 0);
+}
