@@ -4,13 +4,26 @@ add_library(bogie_core
   common/paths.cpp
   rsgeo/rsgeo_table.cpp
   rsgeo/table_summary.cpp
+  parameters/bogie_parameters.cpp
+  scenario/scenario.cpp
+  wheel_rail/contact_law.cpp
+  models/bogie_model.cpp
+  models/reference/reference_model.cpp
+  analysis/sundials_integrator.cpp
+  analysis/simulation.cpp
+  analysis/signal.cpp
+  analysis/model_factory.cpp
+  io/csv_writer.cpp
+  io/result_writer.cpp
 )
 target_include_directories(bogie_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(bogie_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE bogie_warnings nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE bogie_warnings yaml-cpp
+    SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 
 add_executable(bogie
   cli/main.cpp

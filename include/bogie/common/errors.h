@@ -8,6 +8,7 @@
 /// - internal invariants use assert() (never compiled out here: NDEBUG is never defined, see
 ///   CMakeLists.txt).
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -51,10 +52,19 @@ public:
         : std::runtime_error(what), m_y(y_m), m_limit(limit_m) {}
     double y_m() const { return m_y; }
     double limit_m() const { return m_limit; }
+    /// Simulated time of the derailment [s] (NaN if not known) and the wheelset ("front"/"rear").
+    double time_s() const { return m_time; }
+    const std::string& wheelset() const { return m_wheelset; }
+    void setContext(double time_s, const std::string& wheelset) {
+        m_time = time_s;
+        m_wheelset = wheelset;
+    }
 
 private:
     double m_y;
     double m_limit;
+    double m_time = std::numeric_limits<double>::quiet_NaN();
+    std::string m_wheelset;
 };
 
 /// The time integrator or a nonlinear solve failed.

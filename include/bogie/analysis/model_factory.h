@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// Builds the model and its integrator named by a scenario (`model: reference | simbody`), with the
+/// parameter set and the contact table it names.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bogie/analysis/time_integrator.h"
+#include "bogie/parameters/bogie_parameters.h"
+#include "bogie/rsgeo/rsgeo_table.h"
+#include "bogie/scenario/scenario.h"
+
+namespace bogie {
+
+struct ModelSetup {
+    BogieParameters parameters;
+    std::shared_ptr<const RsgeoTable> table;
+    std::string tablePath;
+    std::unique_ptr<BogieModel> model;
+    std::unique_ptr<TimeIntegrator> integrator;
+    std::vector<std::string> extraColumns;   ///< extra states.csv columns of this model
+    std::vector<std::string> warnings;       ///< to print once
+};
+
+/// @param modelOverride non-empty: use this model instead of the scenario's.
+/// @throws InputError for unknown names or bad files.
+ModelSetup buildModel(const Scenario& scenario, const std::string& modelOverride = "");
+
+}  // namespace bogie

@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// Time simulation of a bogie model: the output loop shared by both models.
+///
+/// The integrator is advanced to t0 + k*dt for k = 1..; at every output time the observer receives
+/// the state, the contact quantities and any extra outputs. A derailment ends the run cleanly: the
+/// outputs up to the last completed output time stay, and the result says when and which wheelset.
+
+#include <functional>
+#include <string>
+
+#include "bogie/analysis/time_integrator.h"
+
+namespace bogie {
+
+class SimulationObserver {
+public:
+    virtual ~SimulationObserver() = default;
+    virtual void onOutput(double t_s, const StateVector& y, const ContactOutput& contacts,
+                          const std::vector<std::pair<std::string, double>>& extras) = 0;
+};
+
+struct SimulationResult {
+    double tStart_s = 0;
+    double tEnd_s = 0;             ///< last output time reached
+    StateVector finalState = StateVector::Zero();
+    bool derailed = false;
+    double derailmentTime_s = 0;
+    std::string derailedWheelset;  ///< "front" or "rear"
+    std::string derailmentMessage;
+    IntegratorStats stats;
+    double wallTime_s = 0;
+    long outputs = 0;
+};
+
+/// Progress callback: fraction done in [0, 1].
+using ProgressCallback = std::function<void(double fraction, double t_s)>;
+
+/// Runs from (t0, y0) to tEnd with output step dt.
+/// @throws SolverError on solver failure (the observer has received every completed output).
+SimulationResult runSimulation(BogieModel& model, TimeIntegrator& integrator, double t0_s,
+                               const StateVector& y0, double tEnd_s, double dtOut_s,
+                               SimulationObserver* observer,
+                               const ProgressCallback& progress = nullptr);
+
+/// An observer that keeps every output in memory (tests, analyses).
+class TrajectoryRecorder : public SimulationObserver {
+public:
+    void onOutput(double t_s, const StateVector& y, const ContactOutput& contacts,
+                  const std::vector<std::pair<std::string, double>>& extras) override;
+    std::vector<double> t;
+    std::vector<StateVector> y;
+    std::vector<ContactOutput> contacts;
+    bool keepContacts = false;
+    /// Values of state i over the recorded outputs.
+    std::vector<double> series(int stateIndex) const;
+};
+
+}  // namespace bogie

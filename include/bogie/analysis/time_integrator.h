@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Time integration of a bogie model over the 30 report states.
+///
+/// An integrator advances the state to requested output times (dense output: the solver's own step
+/// sequence is not disturbed by the output grid). The reference model uses SUNDIALS (ARKODE with an
+/// SDIRK table as the report's SDIRK, or CVODE BDF); the multibody model brings Simbody's
+/// integrators behind the same interface.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bogie/models/bogie_model.h"
+#include "bogie/scenario/scenario.h"
+
+namespace bogie {
+
+struct IntegratorStats {
+    long steps = 0;
+    long rhsEvaluations = 0;
+    long jacobianEvaluations = 0;
+    long errorTestFailures = 0;
+    long nonlinearFailures = 0;
+};
+
+class TimeIntegrator {
+public:
+    virtual ~TimeIntegrator() = default;
+    virtual std::string name() const = 0;
+    /// Starts (or restarts) at (t0, y0).
+    virtual void initialize(double t0_s, const StateVector& y0) = 0;
+    /// Advances to t_out and returns the state there.
+    /// @throws DerailmentError when the model derails, SolverError when the solver fails.
+    virtual StateVector advanceTo(double tOut_s) = 0;
+    virtual IntegratorStats stats() const = 0;
+    /// Extra output columns (e.g. the multibody model's spin angles) at the last advanceTo().
+    virtual std::vector<std::pair<std::string, double>> extraOutputs() const { return {}; }
+};
+
+/// SUNDIALS integrators for a model that provides rhs():
+/// "sdirk" (default): ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
+///                    dense Newton with a finite-difference Jacobian;
+/// "esdirk":          ARKODE ESDIRK 7-stage 5th order (Kennedy-Carpenter);
+/// "bdf":             CVODE variable-order BDF, dense Newton, finite-difference Jacobian.
+/// @throws InputError for an unknown name.
+std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
+                                                       const SolverSettings& settings);
+
+/// Names accepted by makeSundialsIntegrator.
+std::vector<std::string> sundialsIntegratorNames();
+
+}  // namespace bogie

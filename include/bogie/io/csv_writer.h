@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// Crash-safe CSV output for long runs.
+///
+/// Rows are formatted into a buffer and handed to the kernel as whole lines with one write(2) per
+/// flush, and flushed at least every `flushInterval_s` of wall time and when the buffer fills. A run
+/// killed at any moment (even SIGKILL) therefore leaves the file valid up to its last complete row:
+/// never half a row. Numbers are written with 10 significant digits (%.10g) unless set otherwise.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace bogie {
+
+class CsvWriter {
+public:
+    /// Creates (truncates) PATH and writes the header line. @throws InputError if it cannot.
+    CsvWriter(const std::string& path, const std::vector<std::string>& columns,
+              int significantDigits = 10);
+    ~CsvWriter();
+    CsvWriter(const CsvWriter&) = delete;
+    CsvWriter& operator=(const CsvWriter&) = delete;
+
+    /// Appends one row; the number of values must equal the number of columns.
+    void addRow(const std::vector<double>& values);
+    /// Writes the buffered complete rows to the file.
+    void flush();
+    std::size_t columns() const { return m_columns; }
+    const std::string& path() const { return m_path; }
+
+    double flushInterval_s = 0.5;
+
+private:
+    void writeAll(const std::string& text);
+
+    std::string m_path;
+    int m_fd = -1;
+    std::size_t m_columns;
+    int m_digits;
+    std::string m_buffer;
+    std::chrono::steady_clock::time_point m_lastFlush;
+};
+
+}  // namespace bogie

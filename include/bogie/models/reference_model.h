@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// The reference model: the report's hand-derived equations (ch. 2.3), 14 second-order and 2
+/// first-order ODEs written as 30 first-order ODEs, exactly as the report's listing (model.cc)
+/// codes them: `rhs`, `find_contact_forces`, `find_rsgeodata`, `dynamic_update`/`dynamic_aux`,
+/// `SHE` and the creepage functions `xi_*` (ch. 2.4 / Appendix C, with the curve terms).
+///
+/// Where the printed equations and the listing disagree, the listing is followed; every such place
+/// is listed in docs/report-vs-listing.md.
+///
+/// Frames and units: see bogie_model.h (track frame T, SI units). Small-angle equations: the
+/// report's linearisation of every rotation is kept on purpose; this is the reference.
+
+#include <memory>
+
+#include "bogie/models/bogie_model.h"
+#include "bogie/parameters/bogie_parameters.h"
+#include "bogie/rsgeo/rsgeo_table.h"
+
+namespace bogie {
+
+class ReferenceModel : public BogieModel {
+public:
+    /// Switches for tests and for the model comparison (all on = the report's model).
+    struct Options {
+        bool contactForces = true;   ///< false: no wheel/rail forces (suspension-only tests)
+        Interpolation interpolation = Interpolation::Linear;
+    };
+
+    ReferenceModel(BogieParameters params, std::shared_ptr<const RsgeoTable> table);
+    ReferenceModel(BogieParameters params, std::shared_ptr<const RsgeoTable> table,
+                   Options options);
+
+    std::string name() const override { return "reference"; }
+    void setProgram(const OperatingProgram& program) override { m_program = program; }
+    const OperatingProgram& program() const override { return m_program; }
+    void rhs(double t, const StateVector& y, StateVector& ydot) override;
+    ContactOutput contacts(double t, const StateVector& y) override;
+    double derailmentLimit_m() const override { return m_table->wheelsetLimit_m(); }
+
+    const BogieParameters& parameters() const { return m_p; }
+    const RsgeoTable& table() const { return *m_table; }
+
+private:
+    /// The listing's find_contact_forces for one wheelset (0 front, 1 rear) at operating point op.
+    void findContactForces(const OperatingPoint& op, const StateVector& y, int wheelset,
+                           ContactOutput& out) const;
+
+    BogieParameters m_p;
+    std::shared_ptr<const RsgeoTable> m_table;
+    Options m_options;
+    OperatingProgram m_program;
+};
+
+}  // namespace bogie

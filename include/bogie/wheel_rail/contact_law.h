@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The wheel/rail contact force law shared by both models (report ch. 2.4, 2.5, Appendix D).
+///
+/// Normal force (Hertz, penetration form): N = N0 (1 + dq/q0)^(3/2), where N0 and q0 are the tabled
+/// static normal force and penetration and dq the additional penetration [m]; the semi-axes scale as
+/// (N/N0)^(1/3). A negative 1 + dq/q0 (wheel lifted) gives N = 0, as the listing's `isnan(N)` rule.
+///
+/// Creep force (Kalker linear theory + Shen-Hedrick-Elkins saturation), in the contact frame C:
+///   Fx~ = -a b G C11 xi_x,   Fy~ = -a b G (C22 xi_y + sqrt(a b) C23 xi_s)
+///   u = |F~| / (mu N);  |F| = mu N (u - u^2/3 + u^3/27) for u < 3, else mu N;  F = (|F|/|F~|) F~
+/// xi_x, xi_y are dimensionless creepages, xi_s the spin creepage [1/m]; a, b [m]; G [Pa]; N [N].
+
+#include "bogie/rsgeo/rsgeo_table.h"
+
+namespace bogie {
+
+/// Contact quantities after the dynamic normal-force update.
+struct NormalContact {
+    double N_N = 0;      ///< normal force [N]
+    double a_m = 0;      ///< semi-axis, longitudinal [m]
+    double b_m = 0;      ///< semi-axis, lateral [m]
+    double dq_m = 0;     ///< additional penetration [m]
+};
+
+/// Hertz update of the tabled static contact for an additional penetration dq [m].
+NormalContact updateNormalContact(const RsgeoRow& table, double dq_m);
+
+/// Creep force in the contact frame, after SHE saturation.
+struct CreepForce {
+    double Fx_N = 0;         ///< longitudinal, contact frame [N]
+    double Fy_N = 0;         ///< lateral (in the contact plane) [N]
+    double saturation = 1;   ///< |F| / |F~| (1 = linear Kalker, -> 0 in full slip)
+};
+
+/// @param[in] xi_x, xi_y   longitudinal and lateral creepage [-]
+/// @param[in] xi_s_per_m   spin creepage [1/m]
+/// @param[in] C11, C22, C23 Kalker coefficients [-]
+/// @param[in] contact      normal force and semi-axes
+/// @param[in] G_Pa, mu     shear modulus [Pa], friction coefficient [-]
+CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s_per_m, double C11, double C22,
+                         double C23, const NormalContact& contact, double G_Pa, double mu);
+
+}  // namespace bogie

@@ -1,0 +1,30 @@
+#include "bogie/analysis/model_factory.h"
+
+#include "bogie/common/errors.h"
+#include "bogie/common/paths.h"
+#include "bogie/models/reference_model.h"
+
+namespace bogie {
+
+ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
+    ModelSetup m;
+    const std::string model = modelOverride.empty() ? s.model : modelOverride;
+    m.parameters = loadParameters(s.parameters);
+    m.tablePath = resolveTablePath(s.table);
+    auto table = std::make_shared<RsgeoTable>(RsgeoTable::read(m.tablePath));
+    m.warnings = table->warnings();
+    m.table = table;
+    if (model == "reference") {
+        m.model = std::make_unique<ReferenceModel>(m.parameters, m.table);
+        m.model->setProgram(s.program());
+        m.integrator = makeSundialsIntegrator(*m.model, s.solver);
+        return m;
+    }
+    if (model == "simbody") {
+        throw InputError("model 'simbody': the multibody model is not built yet (Simbody-model "
+                         "issue); use --model reference");
+    }
+    throw InputError("unknown model '" + model + "' (known: reference, simbody)");
+}
+
+}  // namespace bogie

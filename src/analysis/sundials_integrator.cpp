@@ -1,0 +1,219 @@
+// SUNDIALS ARKODE (SDIRK/ESDIRK) and CVODE (BDF) behind the TimeIntegrator interface.
+
+#include <arkode/arkode_arkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "bogie/analysis/time_integrator.h"
+#include "bogie/common/errors.h"
+
+namespace bogie {
+
+namespace {
+
+// Shared state of the C callbacks: the model, a derailment caught in a callback (exceptions must not
+// cross the C solver), and the evaluation count.
+struct CallbackData {
+    BogieModel* model = nullptr;
+    std::optional<DerailmentError> derailment;
+    std::string otherError;
+    long rhsCount = 0;
+};
+
+int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
+    auto* d = static_cast<CallbackData*>(user);
+    ++d->rhsCount;
+    Eigen::Map<const StateVector> y(N_VGetArrayPointer(yv));
+    Eigen::Map<StateVector> ydot(N_VGetArrayPointer(ydotv));
+    try {
+        StateVector out;
+        d->model->rhs(t, y, out);
+        ydot = out;
+        if (!out.allFinite()) return 1;  // recoverable: the solver retries with a smaller step
+    } catch (const DerailmentError& e) {
+        d->derailment = e;
+        return 1;  // recoverable: a trial step may overshoot; persistent failure is derailment
+    } catch (const std::exception& e) {
+        d->otherError = e.what();
+        return -1;
+    }
+    return 0;
+}
+
+std::string describeState(const StateVector& y) {
+    std::ostringstream s;
+    int worst = 0;
+    for (int i = 0; i < kNumStates; ++i) {
+        if (!std::isfinite(y[i])) {
+            worst = i;
+            break;
+        }
+        if (std::abs(y[i]) > std::abs(y[worst])) worst = i;
+    }
+    s << "largest state " << stateName(worst) << " = " << y[worst];
+    return s.str();
+}
+
+class SundialsIntegrator : public TimeIntegrator {
+public:
+    enum class Kind { Sdirk, Esdirk, Bdf };
+
+    SundialsIntegrator(BogieModel& model, const SolverSettings& settings, Kind kind)
+        : m_settings(settings), m_kind(kind) {
+        m_data.model = &model;
+        if (SUNContext_Create(nullptr, &m_ctx) != 0) throw SolverError("SUNContext_Create failed");
+        m_y = N_VNew_Serial(kNumStates, m_ctx);
+        m_A = SUNDenseMatrix(kNumStates, kNumStates, m_ctx);
+        m_LS = SUNLinSol_Dense(m_y, m_A, m_ctx);
+    }
+    ~SundialsIntegrator() override {
+        freeMem();
+        SUNLinSolFree(m_LS);
+        SUNMatDestroy(m_A);
+        N_VDestroy(m_y);
+        SUNContext_Free(&m_ctx);
+    }
+
+    std::string name() const override {
+        switch (m_kind) {
+            case Kind::Sdirk: return "sdirk (SUNDIALS ARKODE, SDIRK 5-stage order 4)";
+            case Kind::Esdirk: return "esdirk (SUNDIALS ARKODE, ESDIRK 7-stage order 5)";
+            case Kind::Bdf: return "bdf (SUNDIALS CVODE, variable-order BDF)";
+        }
+        return "";
+    }
+
+    void initialize(double t0, const StateVector& y0) override {
+        freeMem();
+        Eigen::Map<StateVector>(N_VGetArrayPointer(m_y)) = y0;
+        m_t = t0;
+        m_data.derailment.reset();
+        m_data.otherError.clear();
+        int flag = 0;
+        if (m_kind == Kind::Bdf) {
+            m_mem = CVodeCreate(CV_BDF, m_ctx);
+            flag |= CVodeInit(m_mem, rhsCallback, t0, m_y);
+            flag |= CVodeSetUserData(m_mem, &m_data);
+            flag |= CVodeSStolerances(m_mem, m_settings.rtol, m_settings.atol);
+            flag |= CVodeSetLinearSolver(m_mem, m_LS, m_A);
+            flag |= CVodeSetMaxNumSteps(m_mem, m_settings.maxSteps);
+            if (m_settings.maxStep_s > 0) flag |= CVodeSetMaxStep(m_mem, m_settings.maxStep_s);
+            flag |= CVodeSetMaxErrTestFails(m_mem, 20);
+        } else {
+            m_mem = ARKStepCreate(nullptr, rhsCallback, t0, m_y, m_ctx);
+            flag |= ARKStepSetUserData(m_mem, &m_data);
+            flag |= ARKStepSStolerances(m_mem, m_settings.rtol, m_settings.atol);
+            flag |= ARKStepSetLinearSolver(m_mem, m_LS, m_A);
+            flag |= ARKStepSetTableNum(m_mem,
+                                       m_kind == Kind::Sdirk ? ARKODE_SDIRK_5_3_4
+                                                             : ARKODE_ESDIRK547L2SA_7_4_5,
+                                       ARKODE_ERK_NONE);
+            flag |= ARKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
+            if (m_settings.maxStep_s > 0) flag |= ARKStepSetMaxStep(m_mem, m_settings.maxStep_s);
+            flag |= ARKStepSetMaxErrTestFails(m_mem, 20);
+        }
+        if (!m_mem || flag != 0) throw SolverError("cannot set up the SUNDIALS solver " + name());
+    }
+
+    StateVector advanceTo(double tOut) override {
+        sunrealtype tReached = m_t;
+        const int flag = m_kind == Kind::Bdf
+                             ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
+                             : ARKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL);
+        const StateVector y = Eigen::Map<const StateVector>(N_VGetArrayPointer(m_y));
+        if (flag < 0) {
+            if (m_data.derailment) throw *m_data.derailment;
+            std::ostringstream m;
+            m << "solver " << name() << " failed at t = " << tReached << " s (SUNDIALS flag "
+              << flag << ", "
+              << (m_kind == Kind::Bdf ? CVodeGetReturnFlagName(flag)
+                                      : ARKStepGetReturnFlagName(flag))
+              << "); " << describeState(y)
+              << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
+              << ". Likely cause: the state ran away (derailment in progress, wheel lift) or the "
+                 "tolerances are too tight; try solver.rtol 1e-6 or solver.name bdf";
+            throw SolverError(m.str());
+        }
+        m_data.derailment.reset();
+        m_t = tReached;
+        return y;
+    }
+
+    IntegratorStats stats() const override {
+        IntegratorStats s;
+        long v = 0;
+        if (m_kind == Kind::Bdf) {
+            CVodeGetNumSteps(m_mem, &v);
+            s.steps = v;
+            CVodeGetNumJacEvals(m_mem, &v);
+            s.jacobianEvaluations = v;
+            CVodeGetNumErrTestFails(m_mem, &v);
+            s.errorTestFailures = v;
+            CVodeGetNumNonlinSolvConvFails(m_mem, &v);
+            s.nonlinearFailures = v;
+        } else {
+            ARKStepGetNumSteps(m_mem, &v);
+            s.steps = v;
+            ARKStepGetNumJacEvals(m_mem, &v);
+            s.jacobianEvaluations = v;
+            ARKStepGetNumErrTestFails(m_mem, &v);
+            s.errorTestFailures = v;
+            ARKStepGetNumNonlinSolvConvFails(m_mem, &v);
+            s.nonlinearFailures = v;
+        }
+        s.rhsEvaluations = m_data.rhsCount;
+        return s;
+    }
+
+private:
+    void freeMem() {
+        if (!m_mem) return;
+        if (m_kind == Kind::Bdf) {
+            CVodeFree(&m_mem);
+        } else {
+            ARKStepFree(&m_mem);
+        }
+        m_mem = nullptr;
+    }
+
+    SolverSettings m_settings;
+    Kind m_kind;
+    SUNContext m_ctx = nullptr;
+    N_Vector m_y = nullptr;
+    SUNMatrix m_A = nullptr;
+    SUNLinearSolver m_LS = nullptr;
+    void* m_mem = nullptr;
+    double m_t = 0;
+    CallbackData m_data;
+};
+
+}  // namespace
+
+std::vector<std::string> sundialsIntegratorNames() { return {"sdirk", "esdirk", "bdf"}; }
+
+std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
+                                                       const SolverSettings& settings) {
+    const std::string n = settings.name.empty() ? "sdirk" : settings.name;
+    if (n == "sdirk") {
+        return std::make_unique<SundialsIntegrator>(model, settings,
+                                                    SundialsIntegrator::Kind::Sdirk);
+    }
+    if (n == "esdirk") {
+        return std::make_unique<SundialsIntegrator>(model, settings,
+                                                    SundialsIntegrator::Kind::Esdirk);
+    }
+    if (n == "bdf") {
+        return std::make_unique<SundialsIntegrator>(model, settings, SundialsIntegrator::Kind::Bdf);
+    }
+    throw InputError("solver.name '" + n +
+                     "' is not a solver of the reference model (known: sdirk, esdirk, bdf)");
+}
+
+}  // namespace bogie

@@ -1,0 +1,77 @@
+#include "bogie/io/csv_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "bogie/common/errors.h"
+
+namespace bogie {
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns,
+                     int significantDigits)
+    : m_path(path), m_columns(columns.size()), m_digits(significantDigits) {
+    m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (m_fd < 0) {
+        throw InputError(path, 0,
+                         std::string("cannot create output file (") + std::strerror(errno) +
+                             "); check that the output folder exists and is writable");
+    }
+    std::string header;
+    for (std::size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+    header += "\n";
+    writeAll(header);
+    m_lastFlush = std::chrono::steady_clock::now();
+}
+
+CsvWriter::~CsvWriter() {
+    try {
+        flush();
+    } catch (...) {
+    }
+    if (m_fd >= 0) ::close(m_fd);
+}
+
+void CsvWriter::addRow(const std::vector<double>& values) {
+    if (values.size() != m_columns) {
+        throw std::logic_error("CsvWriter: row has " + std::to_string(values.size()) +
+                               " values for " + std::to_string(m_columns) + " columns");
+    }
+    char buf[40];
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        const int n = std::snprintf(buf, sizeof buf, "%.*g", m_digits, values[i]);
+        if (i) m_buffer += ',';
+        m_buffer.append(buf, static_cast<std::size_t>(n));
+    }
+    m_buffer += '\n';
+    const auto now = std::chrono::steady_clock::now();
+    if (m_buffer.size() > (1u << 16) ||
+        std::chrono::duration<double>(now - m_lastFlush).count() > flushInterval_s) {
+        flush();
+    }
+}
+
+void CsvWriter::flush() {
+    if (m_buffer.empty()) return;
+    writeAll(m_buffer);
+    m_buffer.clear();
+    m_lastFlush = std::chrono::steady_clock::now();
+}
+
+void CsvWriter::writeAll(const std::string& text) {
+    // One write(2) of whole lines; loop only on a short write (then the tail follows at once).
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(m_fd, text.data() + done, text.size() - done);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw InputError(m_path, 0, std::string("write failed (") + std::strerror(errno) + ")");
+        }
+        done += static_cast<std::size_t>(n);
+    }
+}
+
+}  // namespace bogie

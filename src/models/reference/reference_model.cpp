@@ -1,0 +1,244 @@
+// The report's hand-derived equations, transcribed from its listing (model.cc, Appendix E.1).
+// Y(i) is the listing's 1-based y[i]; F(i) its f[i]. Comments name the listing function each part
+// comes from. Deviations from the listing: none in the equations (see docs/report-vs-listing.md for
+// the places where the printed equations differ, and for parentheses lost in the printed listing).
+
+#include "bogie/models/reference_model.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+#include "bogie/wheel_rail/contact_law.h"
+
+namespace bogie {
+
+ReferenceModel::ReferenceModel(BogieParameters params, std::shared_ptr<const RsgeoTable> table)
+    : ReferenceModel(std::move(params), std::move(table), Options{}) {}
+
+ReferenceModel::ReferenceModel(BogieParameters params, std::shared_ptr<const RsgeoTable> table,
+                               Options options)
+    : m_p(std::move(params)), m_table(std::move(table)), m_options(options) {
+    if (!m_table) throw InputError("reference model: no contact table given");
+}
+
+namespace {
+
+constexpr int LEFT = 0;
+constexpr int RIGHT = 1;
+
+void checkDerailment(double t, const StateVector& y, double limit) {
+    const struct {
+        int index;
+        const char* name;
+    } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
+    for (const auto& w : ws) {
+        if (!(std::abs(y[w.index]) < limit)) {
+            std::ostringstream m;
+            m << "derailment: " << w.name << " wheelset lateral displacement "
+              << y[w.index] * 1e3 << " mm reached the contact table limit +-" << limit * 1e3
+              << " mm";
+            DerailmentError e(y[w.index], limit, m.str());
+            e.setContext(t, w.name);
+            throw e;
+        }
+    }
+}
+
+}  // namespace
+
+void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVector& y,
+                                       int wheelset, ContactOutput& out) const {
+    const BogieParameters& p = m_p;
+    const bool front = wheelset == 0;
+    // State of this wheelset (listing: find_contact_forces, dynamic_update, SHE argument lists).
+    const double y_lat = front ? y[st::q1] : y[st::q3];
+    const double ydot = front ? y[st::q1_dot] : y[st::q3_dot];
+    const double psi = front ? y[st::q2] : y[st::q4];
+    const double psidot = front ? y[st::q2_dot] : y[st::q4_dot];
+    const double z_ver = front ? y[st::q9] : y[st::q10];
+    const double zdot = front ? y[st::q9_dot] : y[st::q10_dot];
+    const double phi = front ? y[st::q11] : y[st::q12];
+    const double phidot = front ? y[st::q11_dot] : y[st::q12_dot];
+    const double beta = front ? y[st::beta_f] : y[st::beta_r];
+
+    const double v = op.speed_mps;
+    const double k = op.curvature_per_m;       // 1/R
+    const double phiSE = op.superelevation_rad;
+    const double alpha = (front ? 1.0 : -1.0) * p.b_m * k;  // +-b/R (Appendix C, psi -> psi+alpha)
+    const double Omega0 = v / p.r0_m;
+    const double a = p.a_m;
+
+    for (int side : {LEFT, RIGHT}) {
+        // find_rsgeodata: the left wheel reads the table at y, the right wheel at -y.
+        const RsgeoRow g = m_table->lookup(side == LEFT ? WheelSide::Left : WheelSide::Right,
+                                           y_lat, m_options.interpolation);
+        const double r = g.r_m;
+        const double aw = g.aw_m;
+        const double at = g.aR_m;
+        const double delta = g.delta_rad;
+
+        // dynamic_aux: additional penetration (Appendix D), Hertz update of N, a, b.
+        const double dq =
+            side == LEFT
+                ? -(at - y_lat - aw - phi * r) * std::sin(delta + phi) +
+                      (-z_ver - phi * aw) * std::cos(delta + phi)
+                : (-at - y_lat + aw - phi * r) * std::sin(delta - phi) +
+                      (-z_ver + phi * aw) * std::cos(delta - phi);
+        const NormalContact nc = updateNormalContact(g, dq);
+
+        // xi_{f,r}{l,r}{x,y,s}: creepages (ch. 2.4), with the curve terms.
+        double xi_x, xi_y, xi_s;
+        const double psia = psi + alpha;
+        if (side == LEFT) {
+            xi_x = (v + psia * ydot + r * (psia * phidot - (Omega0 + beta)) - aw * psidot +
+                    a * v * std::cos(phiSE) * k) /
+                   v;
+            xi_y = ((-v * psia * (1 + a * std::cos(phiSE) * k) + phi * zdot + ydot + phidot * r) *
+                        std::cos(delta) +
+                    (-phi * ydot + zdot + aw * phidot) * std::sin(delta)) /
+                   v;
+            xi_s = (-(Omega0 + beta - psia * phidot) * std::sin(delta) +
+                    psidot * std::cos(delta)) /
+                   v;
+        } else {
+            xi_x = (v + psia * ydot + r * (psia * phidot - (Omega0 + beta)) + aw * psidot -
+                    a * v * std::cos(phiSE) * k) /
+                   v;
+            xi_y = ((-v * psia * (1 - a * std::cos(phiSE) * k) + phi * zdot + ydot + phidot * r) *
+                        std::cos(delta) -
+                    (-phi * ydot + zdot - aw * phidot) * std::sin(delta)) /
+                   v;
+            xi_s = ((Omega0 + beta - psia * phidot) * std::sin(delta) + psidot * std::cos(delta)) /
+                   v;
+        }
+
+        // SHE: Kalker linear creep force saturated by Shen-Hedrick-Elkins.
+        CreepForce cf;
+        if (m_options.contactForces) {
+            cf = sheCreepForce(xi_x, xi_y, xi_s, g.C11, g.C22, g.C23, nc, p.G_Pa, p.mu);
+        }
+        const double N = m_options.contactForces ? nc.N_N : 0.0;
+
+        // find_contact_forces: creep and normal forces resolved in the track frame.
+        WheelContactOutput& o = out[wheelset][side];
+        if (side == LEFT) {
+            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * std::cos(delta);
+            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta + phi);
+            o.Fz_N = cf.Fy_N * std::sin(delta + phi);
+            o.Ny_N = -N * std::sin(delta + phi);
+            o.Nz_N = N * std::cos(delta + phi);
+        } else {
+            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * std::cos(delta);
+            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta - phi);
+            o.Fz_N = -cf.Fy_N * std::sin(delta - phi);
+            o.Ny_N = N * std::sin(delta - phi);
+            o.Nz_N = N * std::cos(delta - phi);
+        }
+        o.N_N = N;
+        o.xi_x = xi_x;
+        o.xi_y = xi_y;
+        o.xi_s_per_m = xi_s;
+        o.saturation = cf.saturation;
+        o.delta_rad = delta;
+        o.r_m = r;
+        o.aw_m = aw;
+        o.a_m = nc.a_m;
+        o.b_m = nc.b_m;
+        o.dq_m = dq;
+    }
+}
+
+ContactOutput ReferenceModel::contacts(double t, const StateVector& y) {
+    checkDerailment(t, y, m_table->wheelsetLimit_m());
+    const OperatingPoint op = m_program.at(t);
+    ContactOutput c;
+    findContactForces(op, y, 0, c);
+    findContactForces(op, y, 1, c);
+    return c;
+}
+
+void ReferenceModel::rhs(double t, const StateVector& yv, StateVector& f) {
+    const ContactOutput c = contacts(t, yv);
+    const OperatingPoint op = m_program.at(t);
+    const BogieParameters& p = m_p;
+    const double k1 = p.k1_N_per_m, k2 = p.k2_N_per_m, k3 = p.k3_N_per_m, k4 = p.k4_N_per_m,
+                 k5 = p.k5_N_per_m, k6 = p.k6_N_m_per_rad, D1 = p.D1_N_s_per_m,
+                 D2 = p.D2_N_s_per_m, D6 = p.D6_N_m_s_per_rad;
+    const double b = p.b_m, d1d1 = p.d1_m * p.d1_m, d2d2 = p.d2_m * p.d2_m;
+    const double h1 = p.h1_m, h2 = p.h2_m, h3 = p.h3_m, h4 = p.h4_m;
+    const double mw = p.m_w_kg, mf = p.m_f_kg, mrc = p.m_c_kg, mx = p.m_x_kg();
+    const double Iwx = p.I_wx_kg_m2, Iwy = p.I_wy_kg_m2, Iwz = p.I_wz_kg_m2;
+    const double Ifx = p.I_fx_kg_m2, Ify = p.I_fy_kg_m2, Ifz = p.I_fz_kg_m2, Icx = p.I_cx_kg_m2;
+    const double g = p.g_m_per_s2;
+    const double v = op.speed_mps;
+    const double vvR = v * v * op.curvature_per_m;  // v*v/R
+    const double phi_SE = op.superelevation_rad;
+
+    auto Y = [&yv](int i) { return yv[i - 1]; };
+    auto F = [&f](int i) -> double& { return f[i - 1]; };
+    // Forces of the listing: c_forces[ws][wheel][FX|FY|FZ], n_forces[ws][wheel][NY|NZ].
+    const auto& fl = c[0][LEFT];
+    const auto& fr = c[0][RIGHT];
+    const auto& rl = c[1][LEFT];
+    const auto& rr = c[1][RIGHT];
+
+    for (int i = 1; i < kNumStates - 1; i += 2) F(i) = Y(i + 1);  // q_k' = q_k_dot
+
+    F(2) = (fl.Fy_N + fr.Fy_N + fl.Ny_N + fr.Ny_N - 2 * k1 * (Y(1) - Y(9) - b * Y(11) - h1 * Y(13)) -
+            mx * g * phi_SE + mw * vvR) /
+           mw;
+    F(4) = (fr.aw_m * (fr.Fx_N + (fr.Fy_N + fr.Ny_N) * Y(3)) -
+            fl.aw_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * k2 * d1d1 * (Y(3) - Y(11))) /
+           Iwz;
+    F(6) = (rl.Fy_N + rr.Fy_N + rl.Ny_N + rr.Ny_N - 2 * k1 * (Y(5) - Y(9) + b * Y(11) - h1 * Y(13)) -
+            mx * g * phi_SE + mw * vvR) /
+           mw;
+    F(8) = (rr.aw_m * (rr.Fx_N + (rr.Fy_N + rr.Ny_N) * Y(7)) -
+            rl.aw_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * k2 * d1d1 * (Y(7) - Y(11))) /
+           Iwz;
+    F(10) = (2 * k1 * (Y(1) + Y(5) - 2 * Y(9) - 2 * h1 * Y(13)) +
+             2 * k4 * (h2 * Y(13) + h3 * Y(15) - Y(9)) +
+             2 * D2 * (h2 * Y(14) + h3 * Y(16) - Y(10)) - mf * g * phi_SE + mf * vvR) /
+            mf;
+    F(12) = (2 * d1d1 * k2 * (Y(3) + Y(7) - 2 * Y(11)) - k6 * Y(11) - D6 * Y(12) +
+             2 * b * k1 * (Y(1) - Y(5) - 2 * b * Y(11))) /
+            Ifz;
+    F(14) = (2 * k1 * h1 * (Y(1) + Y(5) - 2 * Y(9) - 2 * h1 * Y(13)) +
+             2 * k4 * h2 * (Y(9) - h2 * Y(13) - h3 * Y(15)) +
+             2 * D2 * h2 * (Y(10) - h2 * Y(14) - h3 * Y(16)) -
+             2 * d2d2 * (k5 * (Y(13) - Y(15)) + D1 * (Y(14) - Y(16))) -
+             2 * d1d1 * k3 * (2 * Y(13) - Y(21) - Y(23))) /
+            Ifx;
+    F(16) = (-2 * d2d2 * (k5 * (Y(15) - Y(13)) + D1 * (Y(16) - Y(14))) +
+             2 * k4 * h3 * (Y(9) - h2 * Y(13) - h3 * Y(15)) +
+             2 * D2 * h3 * (Y(10) - h2 * Y(14) - h3 * Y(16)) + h4 * mrc * g * (phi_SE + Y(15)) -
+             h4 * mrc * vvR) /
+            Icx;
+    F(18) = (fl.Fz_N + fr.Fz_N + fl.Nz_N + fr.Nz_N - mx * g + 2 * k3 * (Y(25) - Y(17)) -
+             mw * phi_SE * vvR) /
+            mw;
+    F(20) = (rl.Fz_N + rr.Fz_N + rl.Nz_N + rr.Nz_N - mx * g + 2 * k3 * (Y(25) - Y(19)) -
+             mw * phi_SE * vvR) /
+            mw;
+    F(22) = (-fr.aw_m * (fr.Fz_N + fr.Nz_N - (fr.Fy_N + fr.Ny_N) * Y(21)) +
+             fl.aw_m * (fl.Fz_N + fl.Nz_N - (fl.Fy_N + fl.Ny_N) * Y(21)) -
+             2 * k3 * d1d1 * (Y(21) - Y(13))) /
+            Iwx;
+    F(24) = (-rr.aw_m * (rr.Fz_N + rr.Nz_N - (rr.Fy_N + rr.Ny_N) * Y(23)) +
+             rl.aw_m * (rl.Fz_N + rl.Nz_N - (rl.Fy_N + rl.Ny_N) * Y(23)) -
+             2 * k3 * d1d1 * (Y(23) - Y(13))) /
+            Iwx;
+    F(26) = (-2 * k3 * (2 * Y(25) - Y(17) - Y(19)) - 2 * k5 * Y(25) - 2 * D1 * Y(26) -
+             mf * phi_SE * vvR) /
+            mf;
+    F(28) = (-2 * b * k3 * (2 * b * Y(27) + Y(17) - Y(19))) / Ify;
+    F(29) = (-fr.r_m * (fr.Fx_N + (fr.Fy_N + fr.Ny_N) * Y(3)) -
+             fl.r_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * d1d1 * k3 * Y(3) * Y(13)) /
+            Iwy;
+    F(30) = (-rr.r_m * (rr.Fx_N + (rr.Fy_N + rr.Ny_N) * Y(7)) -
+             rl.r_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * d1d1 * k3 * Y(7) * Y(13)) /
+            Iwy;
+}
+
+}  // namespace bogie

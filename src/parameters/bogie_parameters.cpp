@@ -1,0 +1,125 @@
+#include "bogie/parameters/bogie_parameters.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "bogie/common/errors.h"
+#include "bogie/common/paths.h"
+
+namespace bogie {
+
+namespace {
+const ParameterKey kKeys[] = {
+    {"k1_N_per_m", &BogieParameters::k1_N_per_m, "primary lateral stiffness per axle box"},
+    {"k2_N_per_m", &BogieParameters::k2_N_per_m, "primary longitudinal stiffness per axle box"},
+    {"k3_N_per_m", &BogieParameters::k3_N_per_m, "primary vertical stiffness per axle box"},
+    {"k4_N_per_m", &BogieParameters::k4_N_per_m, "secondary lateral stiffness per side"},
+    {"k5_N_per_m", &BogieParameters::k5_N_per_m, "secondary vertical stiffness per side"},
+    {"k6_N_m_per_rad", &BogieParameters::k6_N_m_per_rad, "secondary yaw stiffness"},
+    {"D1_N_s_per_m", &BogieParameters::D1_N_s_per_m, "secondary vertical damping per side"},
+    {"D2_N_s_per_m", &BogieParameters::D2_N_s_per_m, "secondary lateral damping per side"},
+    {"D6_N_m_s_per_rad", &BogieParameters::D6_N_m_s_per_rad, "secondary yaw damping"},
+    {"a_m", &BogieParameters::a_m, "half distance of the nominal contact points"},
+    {"b_m", &BogieParameters::b_m, "half wheelbase"},
+    {"d1_m", &BogieParameters::d1_m, "half spacing of the primary springs"},
+    {"d2_m", &BogieParameters::d2_m, "half spacing of the secondary springs"},
+    {"h1_m", &BogieParameters::h1_m, "frame centre of mass above the primary suspension"},
+    {"h2_m", &BogieParameters::h2_m, "secondary suspension above the frame centre of mass"},
+    {"h3_m", &BogieParameters::h3_m, "car body roll centre above the secondary suspension"},
+    {"h4_m", &BogieParameters::h4_m, "car body centre of mass above its roll centre"},
+    {"m_w_kg", &BogieParameters::m_w_kg, "wheelset mass"},
+    {"m_f_kg", &BogieParameters::m_f_kg, "bogie frame mass"},
+    {"m_c_kg", &BogieParameters::m_c_kg, "car body mass"},
+    {"I_wx_kg_m2", &BogieParameters::I_wx_kg_m2, "wheelset roll inertia"},
+    {"I_wy_kg_m2", &BogieParameters::I_wy_kg_m2, "wheelset spin inertia"},
+    {"I_wz_kg_m2", &BogieParameters::I_wz_kg_m2, "wheelset yaw inertia"},
+    {"I_fx_kg_m2", &BogieParameters::I_fx_kg_m2, "frame roll inertia"},
+    {"I_fy_kg_m2", &BogieParameters::I_fy_kg_m2, "frame pitch inertia"},
+    {"I_fz_kg_m2", &BogieParameters::I_fz_kg_m2, "frame yaw inertia"},
+    {"I_cx_kg_m2", &BogieParameters::I_cx_kg_m2, "car body roll inertia"},
+    {"r0_m", &BogieParameters::r0_m, "nominal rolling radius"},
+    {"g_m_per_s2", &BogieParameters::g_m_per_s2, "gravity"},
+    {"mu", &BogieParameters::mu, "wheel/rail friction coefficient"},
+    {"G_Pa", &BogieParameters::G_Pa, "shear modulus"},
+};
+}  // namespace
+
+const ParameterKey* parameterKeys(int& count) {
+    count = static_cast<int>(sizeof kKeys / sizeof kKeys[0]);
+    return kKeys;
+}
+
+double parameterValue(const BogieParameters& p, const std::string& key) {
+    for (const auto& k : kKeys) {
+        if (key == k.key) return p.*k.member;
+    }
+    throw InputError("unknown parameter '" + key + "'");
+}
+
+BogieParameters loadParameters(const std::string& nameOrPath) {
+    const std::string path = resolveParameterPath(nameOrPath);
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
+    }
+    if (!root.IsMap()) throw InputError(path, 1, "a parameter set must be a YAML mapping of keys");
+    BogieParameters p;
+    p.source = path;
+    p.name = std::filesystem::path(path).stem().string();
+    std::set<std::string> seen;
+    for (const auto& kv : root) {
+        const std::string key = kv.first.as<std::string>();
+        const int line = kv.first.Mark().line + 1;
+        if (key == "name") {
+            p.name = kv.second.as<std::string>();
+            continue;
+        }
+        if (key == "description") {
+            p.description = kv.second.as<std::string>();
+            continue;
+        }
+        const ParameterKey* match = nullptr;
+        for (const auto& k : kKeys) {
+            if (key == k.key) match = &k;
+        }
+        if (!match) {
+            std::string known;
+            for (const auto& k : kKeys) known += std::string(known.empty() ? "" : ", ") + k.key;
+            throw InputError(path, line, "unknown parameter key '" + key + "' (known: " + known +
+                                             ", name, description)");
+        }
+        double v = 0;
+        try {
+            v = kv.second.as<double>();
+        } catch (const YAML::Exception&) {
+            throw InputError(path, line,
+                             "parameter '" + key + "' must be a number, got '" +
+                                 (kv.second.IsScalar() ? kv.second.as<std::string>()
+                                                       : std::string("a non-scalar")) +
+                                 "'");
+        }
+        if (!std::isfinite(v) || v <= 0) {
+            throw InputError(path, line,
+                             "parameter '" + key + "' must be positive and finite, got " +
+                                 kv.second.as<std::string>());
+        }
+        p.*(match->member) = v;
+        seen.insert(key);
+    }
+    for (const auto& k : kKeys) {
+        if (!seen.count(k.key)) {
+            throw InputError(path, 0,
+                             std::string("missing parameter '") + k.key + "' (" + k.description +
+                                 ")");
+        }
+    }
+    return p;
+}
+
+}  // namespace bogie

@@ -1,0 +1,335 @@
+#include "bogie/scenario/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+
+namespace bogie {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxSuperelevation_deg = 10.0;
+constexpr double kMinRadius_m = 100.0;
+
+struct Ctx {
+    std::string path;
+    int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+    [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                           const std::string& msg) const {
+        const int l = line(n);
+        throw InputError(path, l, "key '" + key + "': " + msg + (l == 0 ? " (from --set)" : ""));
+    }
+    double number(const YAML::Node& n, const std::string& key) const {
+        if (!n.IsScalar()) fail(n, key, "must be a number");
+        try {
+            return n.as<double>();
+        } catch (const YAML::Exception&) {
+            fail(n, key, "must be a number, got '" + n.as<std::string>() + "'");
+        }
+    }
+    std::string text(const YAML::Node& n, const std::string& key) const {
+        if (!n.IsScalar()) fail(n, key, "must be a string");
+        return n.as<std::string>();
+    }
+    void onlyKeys(const YAML::Node& map, const std::string& where,
+                  const std::set<std::string>& allowed) const {
+        if (!map.IsMap()) fail(map, where, "must be a mapping (key: value)");
+        for (const auto& kv : map) {
+            const std::string k = kv.first.as<std::string>();
+            if (!allowed.count(k)) {
+                std::string list;
+                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                const std::string full = where.empty() ? k : where + "." + k;
+                const int l = line(kv.first);
+                throw InputError(path, l,
+                                 "unknown key '" + full + "' (allowed" +
+                                     (where.empty() ? "" : " in " + where) + ": " + list + ")");
+            }
+        }
+    }
+};
+
+void applyOverride(YAML::Node& root, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw InputError("--set '" + assignment + "': expected KEY=VALUE with a dotted key, e.g. " +
+                         "track.radius_m=2000");
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string value = assignment.substr(eq + 1);
+    std::vector<std::string> parts;
+    std::stringstream ss(key);
+    std::string part;
+    while (std::getline(ss, part, '.')) parts.push_back(part);
+    YAML::Node parsed;
+    try {
+        parsed = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+        throw InputError("--set '" + assignment + "': value is not valid YAML: " + e.msg);
+    }
+    // Walk down creating maps as needed. yaml-cpp nodes are handles: reassigning a Node variable
+    // rebinds it, so keep the chain in a vector.
+    std::vector<YAML::Node> chain{root};
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+        YAML::Node child = chain.back()[parts[i]];
+        if (!child.IsDefined() || child.IsNull()) {
+            chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+            child = chain.back()[parts[i]];
+        }
+        if (!child.IsMap()) {
+            throw InputError("--set '" + assignment + "': '" + parts[i] + "' is not a mapping");
+        }
+        chain.push_back(child);
+    }
+    chain.back()[parts.back()] = parsed;
+}
+
+}  // namespace
+
+OperatingProgram Scenario::program() const {
+    OperatingProgram p;
+    p.start.speed_mps = speed_mps;
+    p.start.curvature_per_m = radius_m ? 1.0 / *radius_m : 0.0;
+    p.start.superelevation_rad = superelevation_deg * kPi / 180.0;
+    p.speedRate_mps2 = speedRate_mps2;
+    p.radiusRate_m_per_s = radiusRate_m_per_s;
+    p.superelevationRate_rad_per_s = superelevationRate_deg_per_s * kPi / 180.0;
+    return p;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+    Ctx c{path};
+    YAML::Node root;
+    {
+        std::ifstream probe(path);
+        if (!probe) {
+            throw InputError(path, 0, "cannot open scenario file; give a path to a YAML scenario "
+                                      "(see examples/scenarios/)");
+        }
+    }
+    try {
+        root = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, e.mark.line + 1, std::string("malformed YAML: ") + e.msg);
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) throw InputError(path, 1, "a scenario must be a YAML mapping of keys");
+    for (const auto& o : overrides) applyOverride(root, o);
+
+    c.onlyKeys(root, "",
+               {"name", "description", "model", "parameters", "table", "track", "speed_mps",
+                "end_time_s", "output_step_s", "initial", "ramps", "solver", "model_file",
+                "analysis"});
+    Scenario s;
+    s.source = path;
+    s.name = std::filesystem::path(path).stem().string();
+    if (root["name"]) s.name = c.text(root["name"], "name");
+    if (root["description"]) s.description = c.text(root["description"], "description");
+    if (root["model"]) {
+        s.model = c.text(root["model"], "model");
+        if (s.model != "reference" && s.model != "simbody") {
+            c.fail(root["model"], "model", "must be 'reference' or 'simbody', got '" + s.model + "'");
+        }
+    }
+    if (root["parameters"]) s.parameters = c.text(root["parameters"], "parameters");
+    if (root["table"]) s.table = c.text(root["table"], "table");
+    if (root["model_file"]) s.modelFile = c.text(root["model_file"], "model_file");
+    if (const YAML::Node track = root["track"]) {
+        c.onlyKeys(track, "track", {"radius_m", "superelevation_deg"});
+        if (track["radius_m"]) {
+            const double R = c.number(track["radius_m"], "track.radius_m");
+            if (!(R >= kMinRadius_m) || !std::isfinite(R)) {
+                c.fail(track["radius_m"], "track.radius_m",
+                       "curve radius must be at least 100 m (got " + std::to_string(R) +
+                           "); leave radius_m out for straight track");
+            }
+            s.radius_m = R;
+        }
+        if (track["superelevation_deg"]) {
+            s.superelevation_deg =
+                c.number(track["superelevation_deg"], "track.superelevation_deg");
+            if (!(std::abs(s.superelevation_deg) <= kMaxSuperelevation_deg)) {
+                c.fail(track["superelevation_deg"], "track.superelevation_deg",
+                       "superelevation must lie within +-10 deg (got " +
+                           std::to_string(s.superelevation_deg) + ")");
+            }
+        }
+    }
+    if (!root["speed_mps"]) throw InputError(path, 0, "missing required key 'speed_mps' (m/s)");
+    s.speed_mps = c.number(root["speed_mps"], "speed_mps");
+    if (!(s.speed_mps > 0) || !std::isfinite(s.speed_mps)) {
+        c.fail(root["speed_mps"], "speed_mps", "speed must be positive (m/s)");
+    }
+    if (!root["end_time_s"]) throw InputError(path, 0, "missing required key 'end_time_s' (s)");
+    s.endTime_s = c.number(root["end_time_s"], "end_time_s");
+    if (!(s.endTime_s > 0) || !std::isfinite(s.endTime_s)) {
+        c.fail(root["end_time_s"], "end_time_s", "end time must be positive (s)");
+    }
+    if (root["output_step_s"]) {
+        s.outputStep_s = c.number(root["output_step_s"], "output_step_s");
+        if (!(s.outputStep_s > 0) || !std::isfinite(s.outputStep_s)) {
+            c.fail(root["output_step_s"], "output_step_s", "output step must be positive (s)");
+        }
+    }
+    if (const YAML::Node init = root["initial"]) {
+        if (!init.IsMap()) c.fail(init, "initial", "must be a mapping, e.g. {q1: 0.001}");
+        for (const auto& kv : init) {
+            const std::string k = kv.first.as<std::string>();
+            if (k == "from") {
+                s.initialFrom = c.text(kv.second, "initial.from");
+                // Relative paths are relative to the scenario file's folder when that exists.
+                std::filesystem::path p(s.initialFrom);
+                if (p.is_relative()) {
+                    const auto rel = std::filesystem::path(path).parent_path() / p;
+                    if (!std::filesystem::exists(p) && std::filesystem::exists(rel)) {
+                        s.initialFrom = rel.string();
+                    }
+                }
+                continue;
+            }
+            if (stateIndex(k) < 0) {
+                throw InputError(path, c.line(kv.first),
+                                 "unknown key 'initial." + k +
+                                     "': initial values are named q1..q14, q1_dot..q14_dot, "
+                                     "beta_f, beta_r (SI units), or 'from: FILE'");
+            }
+            s.initialOverrides[k] = c.number(kv.second, "initial." + k);
+        }
+    }
+    if (const YAML::Node ramps = root["ramps"]) {
+        c.onlyKeys(ramps, "ramps", {"speed_mps", "radius_m", "superelevation_deg"});
+        auto rate = [&](const char* key) {
+            const YAML::Node r = ramps[key];
+            c.onlyKeys(r, std::string("ramps.") + key, {"rate"});
+            if (!r["rate"]) c.fail(r, std::string("ramps.") + key, "needs 'rate' (per second)");
+            return c.number(r["rate"], std::string("ramps.") + key + ".rate");
+        };
+        if (ramps["speed_mps"]) s.speedRate_mps2 = rate("speed_mps");
+        if (ramps["radius_m"]) {
+            if (!s.radius_m) {
+                c.fail(ramps["radius_m"], "ramps.radius_m",
+                       "a radius ramp needs a curve: set track.radius_m");
+            }
+            s.radiusRate_m_per_s = rate("radius_m");
+        }
+        if (ramps["superelevation_deg"]) s.superelevationRate_deg_per_s = rate("superelevation_deg");
+        // The ramps must keep speed and radius positive over the run.
+        const double vEnd = s.speed_mps + s.speedRate_mps2 * s.endTime_s;
+        if (!(vEnd > 0)) {
+            c.fail(ramps["speed_mps"] ? ramps["speed_mps"] : ramps, "ramps.speed_mps.rate",
+                   "the speed ramp reaches " + std::to_string(vEnd) +
+                       " m/s by end_time_s; speed must stay positive");
+        }
+        if (s.radius_m) {
+            const double REnd = *s.radius_m + s.radiusRate_m_per_s * s.endTime_s;
+            if (!(REnd >= kMinRadius_m)) {
+                c.fail(ramps["radius_m"], "ramps.radius_m.rate",
+                       "the radius ramp reaches " + std::to_string(REnd) +
+                           " m by end_time_s; it must stay at least 100 m");
+            }
+        }
+        const double pEnd = s.superelevation_deg + s.superelevationRate_deg_per_s * s.endTime_s;
+        if (!(std::abs(pEnd) <= kMaxSuperelevation_deg)) {
+            c.fail(ramps["superelevation_deg"], "ramps.superelevation_deg.rate",
+                   "the superelevation ramp reaches " + std::to_string(pEnd) +
+                       " deg by end_time_s; it must stay within +-10 deg");
+        }
+    }
+    if (const YAML::Node solver = root["solver"]) {
+        c.onlyKeys(solver, "solver", {"name", "rtol", "atol", "max_step_s", "max_steps"});
+        if (solver["name"]) s.solver.name = c.text(solver["name"], "solver.name");
+        if (solver["rtol"]) {
+            s.solver.rtol = c.number(solver["rtol"], "solver.rtol");
+            if (!(s.solver.rtol >= 1e-14 && s.solver.rtol <= 1e-2)) {
+                c.fail(solver["rtol"], "solver.rtol", "relative tolerance must lie in [1e-14, 1e-2]");
+            }
+        }
+        if (solver["atol"]) {
+            s.solver.atol = c.number(solver["atol"], "solver.atol");
+            if (!(s.solver.atol > 0 && s.solver.atol <= 1e-2)) {
+                c.fail(solver["atol"], "solver.atol", "absolute tolerance must lie in (0, 1e-2]");
+            }
+        }
+        if (solver["max_step_s"]) {
+            s.solver.maxStep_s = c.number(solver["max_step_s"], "solver.max_step_s");
+            if (!(s.solver.maxStep_s > 0)) {
+                c.fail(solver["max_step_s"], "solver.max_step_s", "must be positive (s)");
+            }
+        }
+        if (solver["max_steps"]) {
+            const double m = c.number(solver["max_steps"], "solver.max_steps");
+            if (!(m >= 1)) c.fail(solver["max_steps"], "solver.max_steps", "must be >= 1");
+            s.solver.maxSteps = static_cast<long>(m);
+        }
+    }
+    return s;
+}
+
+StateVector readStateFile(const std::string& path, double* t_s) {
+    std::ifstream in(path);
+    if (!in) {
+        throw InputError(path, 0,
+                         "cannot open initial-state file; give the final_state.csv (or "
+                         "states.csv) of an earlier run");
+    }
+    std::string line, last;
+    int lineNo = 0, lastNo = 0;
+    std::string header;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        if (header.empty()) {
+            header = line;
+            continue;
+        }
+        last = line;
+        lastNo = lineNo;
+    }
+    if (header.rfind("t,q1,", 0) != 0) {
+        throw InputError(path, 1,
+                         "not a state file: the header must start with 't,q1,' (columns t, q1..q14, "
+                         "q1_dot..q14_dot, beta_f, beta_r)");
+    }
+    if (last.empty()) throw InputError(path, 0, "state file has a header but no data row");
+    std::vector<double> values;
+    std::stringstream ss(last);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(cell.c_str(), &end);
+        if (end == cell.c_str() || !std::isfinite(v)) {
+            throw InputError(path, lastNo, "non-numeric or non-finite value '" + cell + "'");
+        }
+        values.push_back(v);
+    }
+    if (values.size() < 1 + kNumStates) {
+        throw InputError(path, lastNo,
+                         "expected at least " + std::to_string(1 + kNumStates) +
+                             " columns (t and 30 states), found " + std::to_string(values.size()));
+    }
+    StateVector y;
+    const auto& order = outputOrder();
+    for (int j = 0; j < kNumStates; ++j) y[order[j]] = values[1 + j];
+    if (t_s) *t_s = values[0];
+    return y;
+}
+
+StateVector initialState(const Scenario& s) {
+    StateVector y = StateVector::Zero();
+    if (!s.initialFrom.empty()) y = readStateFile(s.initialFrom);
+    for (const auto& [name, value] : s.initialOverrides) {
+        const int i = stateIndex(name);
+        if (i < 0) throw InputError(s.source, 0, "unknown initial state '" + name + "'");
+        y[i] = value;
+    }
+    return y;
+}
+
+}  // namespace bogie
