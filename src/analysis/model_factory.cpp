@@ -15,7 +15,10 @@ ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
     m.warnings = table->warnings();
     m.table = table;
     if (model == "reference") {
-        m.model = std::make_unique<ReferenceModel>(m.parameters, m.table);
+        ReferenceModel::Options options;
+        options.interpolation =
+            s.tableInterpolation == "cubic" ? Interpolation::Cubic : Interpolation::Linear;
+        m.model = std::make_unique<ReferenceModel>(m.parameters, m.table, options);
         m.model->setProgram(s.program());
         m.integrator = makeSundialsIntegrator(*m.model, s.solver);
         return m;

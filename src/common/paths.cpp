@@ -2,7 +2,9 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 #include <filesystem>
 
 #include "bogie/common/errors.h"
@@ -33,13 +35,14 @@ std::string resolveNamed(const std::string& nameOrPath, const std::string& folde
     if (fileExists(nameOrPath)) return nameOrPath;
     const std::string candidate = folder + "/" + nameOrPath + ext;
     if (nameOrPath.find('/') == std::string::npos && fileExists(candidate)) return candidate;
-    std::string known;
+    std::vector<std::string> names;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(folder, ec)) {
-        if (e.path().extension() == ext) {
-            known += (known.empty() ? "" : ", ") + e.path().stem().string();
-        }
+        if (e.path().extension() == ext) names.push_back(e.path().stem().string());
     }
+    std::sort(names.begin(), names.end());
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
     throw InputError(nameOrPath, 0,
                      "no such " + what + " file, and not a known " + what + " name (known in " +
                          folder + ": " + (known.empty() ? "none" : known) + ")");

@@ -126,7 +126,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     c.onlyKeys(root, "",
                {"name", "description", "model", "parameters", "table", "track", "speed_mps",
                 "end_time_s", "output_step_s", "initial", "ramps", "solver", "model_file",
-                "analysis"});
+                "analysis", "table_interpolation"});
     Scenario s;
     s.source = path;
     s.name = std::filesystem::path(path).stem().string();
@@ -140,6 +140,13 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
     if (root["parameters"]) s.parameters = c.text(root["parameters"], "parameters");
     if (root["table"]) s.table = c.text(root["table"], "table");
+    if (root["table_interpolation"]) {
+        s.tableInterpolation = c.text(root["table_interpolation"], "table_interpolation");
+        if (s.tableInterpolation != "linear" && s.tableInterpolation != "cubic") {
+            c.fail(root["table_interpolation"], "table_interpolation",
+                   "must be 'linear' or 'cubic', got '" + s.tableInterpolation + "'");
+        }
+    }
     if (root["model_file"]) s.modelFile = c.text(root["model_file"], "model_file");
     if (const YAML::Node track = root["track"]) {
         c.onlyKeys(track, "track", {"radius_m", "superelevation_deg"});

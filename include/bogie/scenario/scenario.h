@@ -10,6 +10,7 @@
 /// model: reference              # reference | simbody
 /// parameters: report            # report | corrected | path to a parameter YAML
 /// table: report-equivalent      # a table name in data/tables or a path
+/// table_interpolation: linear   # linear (the report's find_rsgeodata) | cubic (natural spline)
 /// track: {radius_m: 1000, superelevation_deg: 2}   # no radius_m: straight track
 /// speed_mps: 130                # required, > 0
 /// end_time_s: 10                # required, > 0
@@ -48,6 +49,7 @@ struct Scenario {
     std::string model = "reference";
     std::string parameters = "report";
     std::string table = "report-equivalent";
+    std::string tableInterpolation = "linear";   ///< linear | cubic
     std::string modelFile;     ///< multibody model file (empty: models/cooperrider.urdf)
     std::optional<double> radius_m;   ///< empty: straight track
     double superelevation_deg = 0;

@@ -1,0 +1,183 @@
+// Tests of scenario files, parameter sets and initial-state files: good input and every bad-input
+// case of the reference-model issue, each asserting the message names the key or line.
+#include "bogie/scenario/scenario.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bogie/analysis/model_factory.h"
+#include "bogie/common/errors.h"
+#include "bogie/parameters/bogie_parameters.h"
+#include "support/temp_dir.h"
+
+using namespace bogie;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::string writeScenario(const test::TempDir& d, const std::string& text,
+                          const std::string& name = "s.yaml") {
+    test::writeLines(d.file(name), {text});
+    return d.file(name);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "<no error>";
+}
+
+}  // namespace
+
+TEST(Scenario, ReadsAllKeys) {
+    test::TempDir d;
+    const auto p = writeScenario(d, R"(name: t
+model: reference
+parameters: corrected
+table: report-equivalent
+track: {radius_m: 1500, superelevation_deg: 2}
+speed_mps: 35
+end_time_s: 4
+output_step_s: 0.002
+initial: {q1: 0.001, beta_f: -0.5}
+ramps: {speed_mps: {rate: 0.1}, radius_m: {rate: -20}, superelevation_deg: {rate: 0.2}}
+solver: {name: sdirk, rtol: 1.0e-7, atol: 1.0e-9}
+)");
+    const Scenario s = loadScenario(p);
+    EXPECT_EQ(s.parameters, "corrected");
+    ASSERT_TRUE(s.radius_m.has_value());
+    EXPECT_EQ(*s.radius_m, 1500);
+    EXPECT_EQ(s.speedRate_mps2, 0.1);
+    EXPECT_EQ(s.solver.name, "sdirk");
+    // The report's solve() example: v = 35 + 0.1 t, R = 1500 - 20 t, superelevation 2 + 0.2 t deg.
+    const OperatingPoint op = s.program().at(2.0);
+    EXPECT_DOUBLE_EQ(op.speed_mps, 35.2);
+    EXPECT_DOUBLE_EQ(1.0 / op.curvature_per_m, 1460.0);
+    EXPECT_NEAR(op.superelevation_rad, 2.4 * M_PI / 180, 1e-15);
+    const StateVector y = initialState(s);
+    EXPECT_EQ(y[st::q1], 0.001);
+    EXPECT_EQ(y[st::beta_f], -0.5);
+    EXPECT_EQ(y[st::q2], 0.0);
+}
+
+TEST(Scenario, SetOverridesDottedKeys) {
+    test::TempDir d;
+    const auto p = writeScenario(d, "speed_mps: 30\nend_time_s: 1\n");
+    const Scenario s =
+        loadScenario(p, {"track.radius_m=2000", "speed_mps=50", "initial.q3=0.002"});
+    EXPECT_EQ(*s.radius_m, 2000);
+    EXPECT_EQ(s.speed_mps, 50);
+    EXPECT_EQ(s.initialOverrides.at("q3"), 0.002);
+}
+
+TEST(ScenarioBadInput, UnknownKeysNamed) {
+    test::TempDir d;
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\nspeed: 4\n")); }),
+                HasSubstr(":3: unknown key 'speed'"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntrack: {radius: 9}\n"));
+                }),
+                HasSubstr("unknown key 'track.radius'"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ninitial: {q99: 1}\n"));
+                }),
+                HasSubstr("unknown key 'initial.q99'"));
+}
+
+TEST(ScenarioBadInput, WrongTypes) {
+    test::TempDir d;
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: fast\nend_time_s: 1\n")); }),
+                HasSubstr(":1: key 'speed_mps': must be a number, got 'fast'"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: [1]\n")); }),
+                HasSubstr("key 'end_time_s': must be a number"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\nmodel: foo\n")); }),
+                HasSubstr("must be 'reference' or 'simbody'"));
+}
+
+TEST(ScenarioBadInput, OutOfRangePhysics) {
+    test::TempDir d;
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: -3\nend_time_s: 1\n")); }),
+                HasSubstr("key 'speed_mps': speed must be positive"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 0\nend_time_s: 1\n")); }),
+                HasSubstr("speed must be positive"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntrack: {radius_m: -1000}\n"));
+                }),
+                HasSubstr("key 'track.radius_m': curve radius must be at least 100 m"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntrack: {superelevation_deg: 12}\n"));
+                }),
+                HasSubstr("within +-10 deg"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\noutput_step_s: 0\n")); }),
+                HasSubstr("output step must be positive"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\nsolver: {rtol: 0.5}\n"));
+                }),
+                HasSubstr("relative tolerance must lie in"));
+    EXPECT_THAT(errorOf([&] {
+                    loadScenario(writeScenario(d, "speed_mps: 30\nend_time_s: 100\nramps: {speed_mps: {rate: -0.5}}\n"));
+                }),
+                HasSubstr("speed must stay positive"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "end_time_s: 1\n")); }),
+                HasSubstr("missing required key 'speed_mps'"));
+    EXPECT_THAT(errorOf([&] { loadScenario(d.file("missing.yaml")); }),
+                HasSubstr("cannot open scenario file"));
+    EXPECT_THAT(errorOf([&] { loadScenario(writeScenario(d, "speed_mps: [3\n")); }),
+                HasSubstr("malformed YAML"));
+}
+
+TEST(ScenarioBadInput, MissingTableFile) {
+    test::TempDir d;
+    const Scenario s = loadScenario(
+        writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntable: /no/such/table.dat\n"));
+    const std::string msg = errorOf([&] { buildModel(s); });
+    EXPECT_THAT(msg, HasSubstr("/no/such/table.dat"));
+    EXPECT_THAT(msg, HasSubstr("no such contact table file"));
+    EXPECT_THAT(msg, HasSubstr("report-equivalent"));  // the message lists the known names
+}
+
+TEST(ScenarioBadInput, InitialStateFileWrongColumnCount) {
+    test::TempDir d;
+    test::writeLines(d.file("short.csv"), {"t,q1,q2", "0,1,2"});
+    const Scenario s = loadScenario(writeScenario(
+        d, "speed_mps: 3\nend_time_s: 1\ninitial: {from: " + d.file("short.csv") + "}\n"));
+    const std::string msg = errorOf([&] { initialState(s); });
+    EXPECT_THAT(msg, HasSubstr(d.file("short.csv") + ":2:"));
+    EXPECT_THAT(msg, HasSubstr("found 3"));
+}
+
+TEST(ParameterSets, ReportAndCorrectedDifferOnlyInG) {
+    const BogieParameters r = loadParameters("report");
+    const BogieParameters c = loadParameters("corrected");
+    EXPECT_DOUBLE_EQ(r.G_Pa, 2.1e11 / (2 * (1 + 0.027)));
+    EXPECT_DOUBLE_EQ(c.G_Pa, 2.1e11 / (2 * (1 + 0.27)));
+    EXPECT_DOUBLE_EQ(r.m_x_kg(), 13578.45);
+    int n = 0;
+    const ParameterKey* keys = parameterKeys(n);
+    for (int i = 0; i < n; ++i) {
+        if (std::string(keys[i].key) == "G_Pa") continue;
+        EXPECT_EQ(r.*(keys[i].member), c.*(keys[i].member)) << keys[i].key;
+    }
+}
+
+TEST(ParameterSets, BadFiles) {
+    test::TempDir d;
+    auto text = test::readFile(BOGIE_TEST_DATA_DIR "/parameters/report.yaml");
+    test::writeLines(d.file("extra.yaml"), {text + "k7_N_per_m: 5\n"});
+    EXPECT_THAT(errorOf([&] { loadParameters(d.file("extra.yaml")); }),
+                HasSubstr("unknown parameter key 'k7_N_per_m'"));
+    auto noMass = text;
+    noMass.replace(noMass.find("m_w_kg"), 6, "#m_w_kg");
+    test::writeLines(d.file("nomass.yaml"), {noMass});
+    EXPECT_THAT(errorOf([&] { loadParameters(d.file("nomass.yaml")); }),
+                HasSubstr("missing parameter 'm_w_kg'"));
+    auto neg = text;
+    neg.replace(neg.find("mu: 0.15"), 8, "mu: -0.1");
+    test::writeLines(d.file("neg.yaml"), {neg});
+    EXPECT_THAT(errorOf([&] { loadParameters(d.file("neg.yaml")); }),
+                HasSubstr("'mu' must be positive"));
+    EXPECT_THAT(errorOf([&] { loadParameters("no-such-set"); }), HasSubstr("corrected, report"));
+}
