@@ -63,13 +63,13 @@ TEST(ReferenceModelRhs, SuspensionTermsAgainstHandValues) {
     // q5 = 1 mm (frame lateral):
     //   q1'' = -2 k1 (0 - 1e-3)/mw = 2*1823000*1e-3/1022 = 3.567514677103718 (+ -mx g * 0)
     //   q5'' = (2 k1 (-2e-3) + 2 k4 (-1e-3))/mf = (-7292 - 364.6)/2918.9 = -2.6231114460927062
-    //   q7'' = (2 k1 h1 (-2e-3) + 2 k4 h2 (1e-3))/Ifx = (-555.6504 + 240.05504)/6780
+    //   q7'' = (2 k1 h1 (-2e-3) + 2 k4 h2 (1e-3))/Ifx = (-555.6504 + 240.05264)/6780
     y[st::q5] = 1e-3;
     m.rhs(0, y, f);
     EXPECT_LT(rel(f[st::q1_dot], 3.567514677103718), 1e-12);
     EXPECT_LT(rel(f[st::q3_dot], 3.567514677103718), 1e-12);
     EXPECT_LT(rel(f[st::q5_dot], -2.6231114460927062), 1e-12);
-    EXPECT_LT(rel(f[st::q7_dot], (-555.6504 + 240.05504) / Ifx), 1e-12);
+    EXPECT_LT(rel(f[st::q7_dot], (-555.6504 + 240.05264) / Ifx), 1e-12);
     EXPECT_LT(rel(f[st::q8_dot], 2 * 182300.0 * 0.8654 * 1e-3 / Icx), 1e-12);
     // Vertical: only the static load acts on the wheelsets without contact: q9'' = -mx g / mw.
     EXPECT_LT(rel(f[st::q9_dot], -mx * g / mw), 1e-12);
