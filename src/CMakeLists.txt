@@ -13,6 +13,8 @@ add_library(bogie_core
   analysis/simulation.cpp
   analysis/signal.cpp
   analysis/model_factory.cpp
+  analysis/equilibrium.cpp
+  analysis/eigen_analysis.cpp
   io/csv_writer.cpp
   io/result_writer.cpp
 )

@@ -8,4 +8,4 @@ speed_mps: 130
 end_time_s: 10
 output_step_s: 0.001
 initial: {q1: 0.001}
-solver: {name: sdirk, rtol: 1.0e-8}
+solver: {name: bdf, rtol: 1.0e-8}   # or sdirk (ARKODE, as the report), slower

@@ -200,7 +200,7 @@ std::vector<std::string> sundialsIntegratorNames() { return {"sdirk", "esdirk", 
 
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
                                                        const SolverSettings& settings) {
-    const std::string n = settings.name.empty() ? "sdirk" : settings.name;
+    const std::string n = settings.name.empty() ? "bdf" : settings.name;
     if (n == "sdirk") {
         return std::make_unique<SundialsIntegrator>(model, settings,
                                                     SundialsIntegrator::Kind::Sdirk);

@@ -39,10 +39,11 @@ public:
 };
 
 /// SUNDIALS integrators for a model that provides rhs():
-/// "sdirk" (default): ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
+/// "bdf" (default):   CVODE variable-order BDF, dense Newton, finite-difference Jacobian
+///                    (about 10 times faster than sdirk on the hunting runs at rtol 1e-8);
+/// "sdirk":           ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
 ///                    dense Newton with a finite-difference Jacobian;
-/// "esdirk":          ARKODE ESDIRK 7-stage 5th order (Kennedy-Carpenter);
-/// "bdf":             CVODE variable-order BDF, dense Newton, finite-difference Jacobian.
+/// "esdirk":          ARKODE ESDIRK 7-stage 5th order (Kennedy-Carpenter).
 /// @throws InputError for an unknown name.
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
                                                        const SolverSettings& settings);

@@ -19,7 +19,8 @@
 /// #   or {from: DIR/final_state.csv}, optionally with overrides beside `from`
 /// ramps: {speed_mps: {rate: -0.5}, radius_m: {rate: -20}, superelevation_deg: {rate: 0.2}}
 /// solver: {name: sdirk, rtol: 1.0e-8, atol: 1.0e-10, max_step_s: 0.01}
-/// #   reference model: sdirk (ARKODE ESDIRK) | bdf (CVODE); simbody: rk-merson | cpodes | ...
+/// #   reference model: bdf (CVODE, default) | sdirk (ARKODE SDIRK4, as the report) | esdirk;
+/// #   simbody: rk-merson (default) | cpodes | ...
 /// model_file: models/cooperrider.urdf   # multibody model only
 /// ```
 /// Superelevation is limited to |phi| <= 10 deg, the radius must be positive and at least 100 m.
@@ -37,7 +38,7 @@ namespace bogie {
 struct SolverSettings {
     std::string name;          ///< empty: the model's default
     double rtol = 1e-8;        ///< relative tolerance (report: 1e-8)
-    double atol = 1e-10;       ///< absolute tolerance [state units]
+    double atol = 1e-9;        ///< absolute tolerance [state units: m, rad, m/s, rad/s]
     double maxStep_s = 0;      ///< 0: no limit
     long maxSteps = 5000000;   ///< per run
 };
