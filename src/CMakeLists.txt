@@ -15,6 +15,11 @@ add_library(bogie_core
   analysis/model_factory.cpp
   analysis/equilibrium.cpp
   analysis/eigen_analysis.cpp
+  analysis/nonlinear_critical.cpp
+  analysis/spectrum.cpp
+  analysis/stability_jobs.cpp
+  io/gnuplot.cpp
+  io/result_plots.cpp
   io/csv_writer.cpp
   io/result_writer.cpp
 )
@@ -25,12 +30,13 @@ target_link_libraries(bogie_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE bogie_warnings yaml-cpp
     SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared PkgConfig::FFTW3)
 
 add_executable(bogie
   cli/main.cpp
   cli/cmd_table.cpp
   cli/cmd_simulate.cpp
+  cli/cmd_stability.cpp
 )
 target_link_libraries(bogie PRIVATE bogie_core bogie_warnings CLI11::CLI11)
 set_target_properties(bogie PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

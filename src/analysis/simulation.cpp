@@ -29,6 +29,10 @@ SimulationResult runSimulation(BogieModel& model, TimeIntegrator& integrator, do
             emit(t, y);
             r.tEnd_s = t;
             r.finalState = y;
+            if (observer && observer->wantsStop()) {
+                r.stoppedByObserver = true;
+                break;
+            }
             if (progress && (k % 100 == 0 || k == n)) {
                 progress(static_cast<double>(k) / static_cast<double>(n), t);
             }

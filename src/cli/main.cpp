@@ -36,15 +36,7 @@ int main(int argc, char** argv) {
     cli::Context ctx;
     cli::registerTableCommands(app, ctx);
     cli::registerSimulateCommand(app, ctx);
-    cli::registerPlannedCommand(app, ctx, "equilibrium",
-                                "Steady state of a scenario by Newton's method, with sweeps",
-                                "stability-analyses issue");
-    cli::registerPlannedCommand(app, ctx, "eigen",
-                                "Eigenvalues against speed and the linear critical speed",
-                                "stability-analyses issue");
-    cli::registerPlannedCommand(app, ctx, "critical-speed",
-                                "Nonlinear critical speed by adiabatic speed reduction",
-                                "stability-analyses issue");
+    cli::registerStabilityCommands(app, ctx);
     cli::registerPlannedCommand(app, ctx, "sweep", "Critical speeds against curve radius",
                                 "stability-analyses issue");
     cli::registerPlannedCommand(app, ctx, "compare",

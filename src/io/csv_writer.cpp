@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 
@@ -42,9 +43,12 @@ void CsvWriter::addRow(const std::vector<double>& values) {
     }
     char buf[40];
     for (std::size_t i = 0; i < values.size(); ++i) {
-        const int n = std::snprintf(buf, sizeof buf, "%.*g", m_digits, values[i]);
+        // std::to_chars (shortest round-trip machinery, no locale) is several times faster than
+        // snprintf; the output is the same as %.<digits>g.
+        const auto res = std::to_chars(buf, buf + sizeof buf, values[i],
+                                       std::chars_format::general, m_digits);
         if (i) m_buffer += ',';
-        m_buffer.append(buf, static_cast<std::size_t>(n));
+        m_buffer.append(buf, static_cast<std::size_t>(res.ptr - buf));
     }
     m_buffer += '\n';
     const auto now = std::chrono::steady_clock::now();

@@ -276,7 +276,91 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
             s.solver.maxSteps = static_cast<long>(m);
         }
     }
+    if (const YAML::Node an = root["analysis"]) {
+        c.onlyKeys(an, "analysis",
+                   {"speeds_mps", "hunting_band_Hz", "start_speed_mps", "settle_s", "threshold_m",
+                    "window_s", "min_speed_mps", "steps_mps", "hold_s"});
+        AnalysisSettings& a = s.analysis;
+        auto positive = [&](const char* key, double& out) {
+            if (!an[key]) return;
+            out = c.number(an[key], std::string("analysis.") + key);
+            if (!(out > 0) || !std::isfinite(out)) {
+                c.fail(an[key], std::string("analysis.") + key, "must be positive");
+            }
+        };
+        if (an["speeds_mps"]) {
+            a.speeds = c.text(an["speeds_mps"], "analysis.speeds_mps");
+            try {
+                parseRange(a.speeds, "analysis.speeds_mps");
+            } catch (const InputError& e) {
+                c.fail(an["speeds_mps"], "analysis.speeds_mps", e.what());
+            }
+        }
+        if (const YAML::Node b = an["hunting_band_Hz"]) {
+            if (!b.IsSequence() || b.size() != 2) {
+                c.fail(b, "analysis.hunting_band_Hz", "must be [min, max] in Hz");
+            }
+            a.bandMin_Hz = c.number(b[0], "analysis.hunting_band_Hz[0]");
+            a.bandMax_Hz = c.number(b[1], "analysis.hunting_band_Hz[1]");
+            if (!(a.bandMin_Hz >= 0 && a.bandMax_Hz > a.bandMin_Hz)) {
+                c.fail(b, "analysis.hunting_band_Hz", "needs 0 <= min < max");
+            }
+        }
+        if (an["start_speed_mps"]) {
+            double v = 0;
+            positive("start_speed_mps", v);
+            a.startSpeed_mps = v;
+        }
+        positive("settle_s", a.settle_s);
+        positive("threshold_m", a.threshold_m);
+        positive("window_s", a.window_s);
+        positive("min_speed_mps", a.minSpeed_mps);
+        positive("hold_s", a.hold_s);
+        if (const YAML::Node st = an["steps_mps"]) {
+            if (!st.IsSequence() || st.size() == 0) {
+                c.fail(st, "analysis.steps_mps", "must be a list of speeds in m/s");
+            }
+            for (std::size_t i = 0; i < st.size(); ++i) {
+                const double v = c.number(st[i], "analysis.steps_mps");
+                if (!(v > 0)) c.fail(st[i], "analysis.steps_mps", "speeds must be positive");
+                a.steps_mps.push_back(v);
+            }
+        }
+    }
     return s;
+}
+
+std::vector<double> parseRange(const std::string& text, const std::string& what) {
+    std::vector<double> parts;
+    std::stringstream ss(text);
+    std::string p;
+    while (std::getline(ss, p, ':')) {
+        char* end = nullptr;
+        const double v = std::strtod(p.c_str(), &end);
+        if (p.empty() || *end != '\0' || !std::isfinite(v)) {
+            throw InputError(what + " '" + text + "': '" + p +
+                             "' is not a number; expected start:step:end, e.g. 100:0.1:130");
+        }
+        parts.push_back(v);
+    }
+    if (parts.size() == 1) return parts;
+    if (parts.size() != 3) {
+        throw InputError(what + " '" + text + "': expected start:step:end, e.g. 100:0.1:130");
+    }
+    const double a = parts[0], step = parts[1], b = parts[2];
+    if (!(step > 0)) {
+        throw InputError(what + " '" + text + "': the step must be positive (empty range)");
+    }
+    if (!(b >= a)) {
+        throw InputError(what + " '" + text + "': the range is reversed (end " +
+                         std::to_string(b) + " < start " + std::to_string(a) +
+                         "); write start:step:end with end >= start");
+    }
+    std::vector<double> out;
+    const long n = static_cast<long>(std::floor((b - a) / step + 1e-3));
+    if (n > 1000000) throw InputError(what + " '" + text + "': more than a million points");
+    for (long i = 0; i <= n; ++i) out.push_back(a + static_cast<double>(i) * step);
+    return out;
 }
 
 StateVector readStateFile(const std::string& path, double* t_s) {

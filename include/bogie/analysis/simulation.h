@@ -18,6 +18,8 @@ public:
     virtual ~SimulationObserver() = default;
     virtual void onOutput(double t_s, const StateVector& y, const ContactOutput& contacts,
                           const std::vector<std::pair<std::string, double>>& extras) = 0;
+    /// Checked after every output: true ends the run there (not an error).
+    virtual bool wantsStop() const { return false; }
 };
 
 struct SimulationResult {
@@ -31,6 +33,7 @@ struct SimulationResult {
     IntegratorStats stats;
     double wallTime_s = 0;
     long outputs = 0;
+    bool stoppedByObserver = false;
 };
 
 /// Progress callback: fraction done in [0, 1].

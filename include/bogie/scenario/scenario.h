@@ -22,7 +22,18 @@
 /// #   reference model: bdf (CVODE, default) | sdirk (ARKODE SDIRK4, as the report) | esdirk;
 /// #   simbody: rk-merson (default) | cpodes | ...
 /// model_file: models/cooperrider.urdf   # multibody model only
+/// analysis:                     # settings of the stability analyses (all optional)
+///   speeds_mps: "20:1:200"      # eigenvalue scan range start:step:end [m/s]
+///   hunting_band_Hz: [0.1, 20]  # frequency band searched for the hunting mode
+///   start_speed_mps: 130        # nonlinear search: start on the hunting attractor here
+///   settle_s: 10                # time to settle on the attractor before decelerating
+///   threshold_m: 1.0e-4         # hunting = half peak-to-peak of q1 over window_s above this
+///   window_s: 1.0
+///   min_speed_mps: 10           # stop the deceleration here
+///   steps_mps: [50, 49, 48, 50] # step protocol: speeds held in turn
+///   hold_s: 10                  # time held at each step
 /// ```
+/// The speed ramp of the nonlinear search is `ramps.speed_mps.rate` (default -0.5 m/s per s).
 /// Superelevation is limited to |phi| <= 10 deg, the radius must be positive and at least 100 m.
 /// `--set key=value` overrides any value by its dotted name (`--set track.radius_m=2000`).
 
@@ -41,6 +52,20 @@ struct SolverSettings {
     double atol = 1e-9;        ///< absolute tolerance [state units: m, rad, m/s, rad/s]
     double maxStep_s = 0;      ///< 0: no limit
     long maxSteps = 5000000;   ///< per run
+};
+
+/// Settings of the stability analyses (`analysis:` block).
+struct AnalysisSettings {
+    std::string speeds = "20:1:200";
+    double bandMin_Hz = 0.1;
+    double bandMax_Hz = 20.0;
+    std::optional<double> startSpeed_mps;
+    double settle_s = 10;
+    double threshold_m = 1e-4;
+    double window_s = 1.0;
+    double minSpeed_mps = 10;
+    std::vector<double> steps_mps;
+    double hold_s = 10;
 };
 
 struct Scenario {
@@ -63,6 +88,7 @@ struct Scenario {
     std::string initialFrom;                       ///< state file, "" for zeros
     std::map<std::string, double> initialOverrides;  ///< by state name
     SolverSettings solver;
+    AnalysisSettings analysis;
 
     /// The operating program (t = 0 values and rates) in SI.
     OperatingProgram program() const;
@@ -78,5 +104,9 @@ StateVector initialState(const Scenario& s);
 
 /// Reads the last row of a states CSV (header t,q1..,beta_r; 31 columns) as a state.
 StateVector readStateFile(const std::string& path, double* t_s = nullptr);
+
+/// Parses a range "start:step:end" (MATLAB order, end included within step/1000) or a single value.
+/// @throws InputError for malformed, empty (step <= 0) or reversed ranges.
+std::vector<double> parseRange(const std::string& text, const std::string& what);
 
 }  // namespace bogie

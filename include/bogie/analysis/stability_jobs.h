@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// The stability jobs of report ch. 5 as library functions, shared by the `bogie` command, the
+/// sweep and the example programs: settled equilibria, linear critical speed from eigenvalues,
+/// nonlinear critical speed by speed reduction, and the step protocol. Each writes its named-column
+/// CSV files into an output folder and returns a summary.
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "bogie/analysis/eigen_analysis.h"
+#include "bogie/analysis/model_factory.h"
+#include "bogie/analysis/nonlinear_critical.h"
+
+namespace bogie {
+
+/// A settled equilibrium with its stability.
+struct EquilibriumPoint {
+    EquilibriumResult equilibrium;
+    std::optional<Mode> leastDamped;   ///< least-damped hunting-band mode at the equilibrium
+    double settle_s = 0;               ///< simulated time before Newton
+};
+
+/// Columns of equilibrium.csv: radius_m, speed_mps, superelevation_deg, q1_m, q2_rad, q3_m,
+/// q4_rad, q5_m, q6_rad, q7_rad, q8_rad, ideal_yaw_front_rad (-b/R), ideal_yaw_rear_rad (+b/R),
+/// residual, iterations, hunting_real_part_per_s, hunting_frequency_Hz, stable (1/0).
+std::vector<std::string> equilibriumColumns();
+std::vector<double> equilibriumRow(const Scenario& s, const BogieParameters& p,
+                                   const EquilibriumPoint& e);
+
+/// Simulates the scenario's end_time_s from y0 (skipped when `seedIsEquilibrium` and Newton
+/// converges from y0 directly), then solves for the equilibrium by Newton.
+/// @throws SolverError when Newton fails.
+EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVector& y0,
+                                bool seedIsEquilibrium = false);
+
+void printEquilibrium(std::ostream& o, const Scenario& s, const BogieParameters& p,
+                      const EquilibriumPoint& e);
+std::string describePoint(const Scenario& s);
+
+/// Writes a one-row state CSV (header of states.csv, t = 0), usable as `initial: {from: ...}`.
+void writeStateCsv(const std::string& path, const StateVector& y);
+
+struct LinearCriticalReport {
+    CriticalSpeedResult result;
+    std::string notFoundMessage;
+};
+
+/// Eigenvalue scan over `speeds` at the scenario's curve and superelevation, equilibrium at every
+/// speed (Newton, seeded by a settled run at the first speed if needed), bisection to 0.01 m/s.
+LinearCriticalReport linearCriticalSpeed(ModelSetup& m, const Scenario& s,
+                                         const std::vector<double>& speeds,
+                                         const ProgressCallback& progress = nullptr);
+
+/// Writes eigenvalues.csv (every mode at every scanned speed), least_damped.csv and
+/// linear_critical_speed.json into dir.
+void writeEigenFiles(const std::string& dir, const LinearCriticalReport& r);
+
+struct CriticalSpeedsReport {
+    bool linearFound = false;
+    double linearSpeed_mps = 0, linearFrequency_Hz = 0;
+    bool nonlinearFound = false;
+    double nonlinearSpeed_mps = 0;
+    std::string nonlinearMessage;
+    std::string bifurcation;          ///< "subcritical", "supercritical" or ""
+    std::vector<StepResult> steps;
+    std::vector<std::string> lines;   ///< summary lines to print
+    nlohmann::json json;
+};
+
+/// The linear (if `linear`) and nonlinear (if `nonlinear`) critical speeds of a scenario, and the
+/// step protocol if the scenario has analysis.steps_mps. Writes deceleration.csv, envelope.csv,
+/// steps.csv and step_states.csv into dir (dir may be empty: no files).
+CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std::string& dir,
+                                    bool linear, bool nonlinear,
+                                    const ProgressCallback& progress = nullptr);
+
+}  // namespace bogie

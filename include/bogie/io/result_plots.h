@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// PNG figures of a result folder, through gnuplot. Recognised files and their figures:
+/// - states.csv: lateral.png (q1, q3, q5 [mm] against t), yaw.png (q2, q4, q6 [mrad]),
+///   spectrum.png (power spectra of q1 and q2 over the second half of the run, from spectrum.csv,
+///   which is written too), phase_front.png / phase_rear.png (lateral against yaw, Fig. 5.7/5.8);
+/// - eigenvalues.csv / least_damped.csv: eigen_migration.png (hunting-band eigenvalues in the
+///   complex plane, Fig. 5.9/5.10), least_damped.png (real part against speed);
+/// - equilibrium.csv: equilibrium_lateral.png, equilibrium_yaw.png (with the ideal yaw -+b/R)
+///   against radius (Fig. 5.13-5.20);
+/// - deceleration.csv: deceleration.png (q1, q3 against speed, Fig. 5.11/5.12/5.25/5.26);
+/// - steps.csv + step_states.csv: step_protocol.png (Fig. 5.27-5.30);
+/// - critical_speeds.csv: critical_speeds.png (linear and nonlinear against radius, Fig. 5.21).
+
+#include <string>
+#include <vector>
+
+namespace bogie {
+
+/// Makes every figure the folder's files allow; returns the PNG paths written.
+/// @throws InputError if the folder holds no recognised file or gnuplot is missing.
+std::vector<std::string> plotResultFolder(const std::string& dir);
+
+/// Writes DIR/spectrum.csv from DIR/states.csv (second half of the run) and returns the dominant
+/// frequencies of q1 and q2 [Hz].
+std::pair<double, double> writeSpectrum(const std::string& dir);
+
+}  // namespace bogie

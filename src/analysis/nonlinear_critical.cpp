@@ -1,0 +1,156 @@
+#include "bogie/analysis/nonlinear_critical.h"
+
+#include <cmath>
+#include <algorithm>
+#include <deque>
+
+#include "bogie/analysis/signal.h"
+
+namespace bogie {
+
+double huntingAmplitude(const TrajectoryRecorder& rec, double window_s) {
+    if (rec.t.empty()) return 0;
+    const double tEnd = rec.t.back();
+    return halfRange(rec.t, rec.series(st::q1), tEnd - window_s, tEnd);
+}
+
+namespace {
+
+// Keeps the last window of q1 and stops the run when the envelope falls below the threshold.
+class EnvelopeMonitor : public SimulationObserver {
+public:
+    EnvelopeMonitor(const NonlinearSearchSettings& s, SimulationObserver* next)
+        : m_s(s), m_next(next) {}
+    void onOutput(double t, const StateVector& y, const ContactOutput& c,
+                  const std::vector<std::pair<std::string, double>>& e) override {
+        if (m_next) m_next->onOutput(t, y, c, e);
+        m_buf.emplace_back(t, y[st::q1]);
+        while (!m_buf.empty() && m_buf.front().first < t - m_s.detector.window_s) m_buf.pop_front();
+        if (t - m_lastCheck < 0.1 - 1e-9) return;
+        m_lastCheck = t;
+        double lo = 1e300, hi = -1e300;
+        for (const auto& p : m_buf) {
+            lo = std::min(lo, p.second);
+            hi = std::max(hi, p.second);
+        }
+        const double amp = 0.5 * (hi - lo);
+        const double v = m_s.start.speed_mps + m_s.rate_mps2 * t;
+        envelope.push_back({t, v, amp});
+        const bool fullWindow = t >= m_s.detector.window_s;
+        if (fullWindow && amp < m_s.detector.threshold_m && !died) {
+            died = true;
+            diedTime = t - m_s.detector.window_s;
+            diedSpeed = m_s.start.speed_mps + m_s.rate_mps2 * diedTime;
+        }
+        if (v <= m_s.minSpeed_mps) stopNow = true;
+    }
+    bool wantsStop() const override { return died || stopNow; }
+
+    std::vector<EnvelopePoint> envelope;
+    bool died = false, stopNow = false;
+    double diedTime = 0, diedSpeed = 0;
+
+private:
+    const NonlinearSearchSettings& m_s;
+    SimulationObserver* m_next;
+    std::deque<std::pair<double, double>> m_buf;
+    double m_lastCheck = -1;
+};
+
+}  // namespace
+
+NonlinearCriticalResult findNonlinearCriticalSpeed(BogieModel& model, TimeIntegrator& integrator,
+                                                   const StateVector& y0,
+                                                   const NonlinearSearchSettings& s,
+                                                   SimulationObserver* observer,
+                                                   const ProgressCallback& progress) {
+    NonlinearCriticalResult r;
+    // 1. Settle on the attractor at the start speed.
+    OperatingProgram settle;
+    settle.start = s.start;
+    model.setProgram(settle);
+    TrajectoryRecorder rec;
+    const SimulationResult sr =
+        runSimulation(model, integrator, 0.0, y0, s.settle_s, s.outputStep_s, &rec);
+    if (sr.derailed) {
+        r.deceleration = sr;
+        return r;
+    }
+    r.startAmplitude_m = huntingAmplitude(rec, s.detector.window_s);
+    r.huntingAtStart = r.startAmplitude_m > s.detector.threshold_m;
+    r.stateAtStart = sr.finalState;
+    if (!r.huntingAtStart) return r;
+    // 2. Decelerate until the envelope dies.
+    OperatingProgram ramp;
+    ramp.start = s.start;
+    ramp.speedRate_mps2 = s.rate_mps2;
+    model.setProgram(ramp);
+    EnvelopeMonitor monitor(s, observer);
+    const double tMax = (s.minSpeed_mps - s.start.speed_mps) / s.rate_mps2;
+    ProgressCallback p;
+    if (progress) p = progress;
+    r.deceleration =
+        runSimulation(model, integrator, 0.0, r.stateAtStart, tMax, s.outputStep_s, &monitor, p);
+    r.envelope = monitor.envelope;
+    r.found = monitor.died;
+    r.deadSpeed_mps = monitor.diedSpeed;
+    r.speed_mps = monitor.diedSpeed;
+    r.time_s = monitor.diedTime;
+    if (r.found) {
+        double maxAmp = 0;
+        for (const auto& e : r.envelope) {
+            if (e.t_s >= monitor.diedTime - 10.0 && e.t_s <= monitor.diedTime) {
+                maxAmp = std::max(maxAmp, e.amplitude_m);
+            }
+        }
+        for (const auto& e : r.envelope) {
+            if (e.t_s <= monitor.diedTime && e.amplitude_m >= 0.5 * maxAmp) {
+                r.speed_mps = e.speed_mps;
+                r.time_s = e.t_s;
+            }
+        }
+    }
+    return r;
+}
+
+std::vector<StepResult> runStepProtocol(BogieModel& model, TimeIntegrator& integrator,
+                                        const StateVector& y0, const OperatingPoint& base,
+                                        const std::vector<double>& speeds, double hold_s,
+                                        const HuntingDetector& detector, double outputStep_s,
+                                        SimulationObserver* observer) {
+    std::vector<StepResult> out;
+    StateVector y = y0;
+    double t0 = 0;
+    for (double v : speeds) {
+        OperatingProgram p;
+        p.start = base;
+        p.start.speed_mps = v;
+        model.setProgram(p);
+        // Forward the outputs with continuous time.
+        struct Shift : SimulationObserver {
+            SimulationObserver* next;
+            TrajectoryRecorder rec;
+            double offset;
+            void onOutput(double t, const StateVector& ys, const ContactOutput& c,
+                          const std::vector<std::pair<std::string, double>>& e) override {
+                rec.onOutput(t, ys, c, e);
+                if (next) next->onOutput(t + offset, ys, c, e);
+            }
+        } shift;
+        shift.next = observer;
+        shift.offset = t0;
+        const SimulationResult r =
+            runSimulation(model, integrator, 0.0, y, hold_s, outputStep_s, &shift);
+        StepResult sr;
+        sr.speed_mps = v;
+        sr.amplitude_m = huntingAmplitude(shift.rec, detector.window_s);
+        sr.hunting = sr.amplitude_m > detector.threshold_m;
+        out.push_back(sr);
+        y = r.finalState;
+        t0 += hold_s;
+        if (r.derailed) break;
+    }
+    return out;
+}
+
+}  // namespace bogie

@@ -1,0 +1,248 @@
+// `bogie equilibrium`, `bogie eigen`, `bogie critical-speed`: the stability analyses of report
+// ch. 5 for either model (--model reference|simbody).
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bogie/analysis/eigen_analysis.h"
+#include "bogie/analysis/model_factory.h"
+#include "bogie/analysis/nonlinear_critical.h"
+#include "bogie/analysis/simulation.h"
+#include "bogie/analysis/stability_jobs.h"
+#include "bogie/common/atomic_file.h"
+#include "bogie/common/errors.h"
+#include "bogie/io/csv_writer.h"
+#include "bogie/io/gnuplot.h"
+#include "bogie/io/result_plots.h"
+#include "commands.h"
+#include "progress.h"
+
+namespace bogie::cli {
+
+namespace {
+
+struct CommonOptions {
+    std::string scenario, model, out;
+    std::vector<std::string> sets;
+    bool quiet = false;
+    bool noPlots = false;
+};
+
+void addCommon(CLI::App* sub, CommonOptions& o) {
+    sub->add_option("SCENARIO", o.scenario, "scenario YAML file")->required();
+    sub->add_option("--model", o.model, "reference | simbody (default: the scenario's model)")
+        ->check(CLI::IsMember({"reference", "simbody"}));
+    sub->add_option("--out", o.out, "output folder (created)")->required();
+    sub->add_option("--set", o.sets, "override a scenario value: KEY=VALUE (dotted key)");
+    sub->add_flag("--quiet,-q", o.quiet, "no progress bar");
+    sub->add_flag("--no-plots", o.noPlots, "do not write PNG figures");
+}
+
+void makeDir(const std::string& d) {
+    std::error_code ec;
+    std::filesystem::create_directories(d, ec);
+    if (ec) throw InputError(d, 0, "cannot create output folder (" + ec.message() + ")");
+}
+
+void plotIfWanted(const CommonOptions& o) {
+    if (o.noPlots) return;
+    if (!gnuplotAvailable()) {
+        printWarning("gnuplot not found: no PNG figures (install gnuplot-nox)");
+        return;
+    }
+    for (const auto& p : plotResultFolder(o.out)) std::cout << "figure: " << p << "\n";
+}
+
+// ---------------------------------------------------------------- equilibrium
+
+struct EquilibriumOptions : CommonOptions {
+    std::string sweep;
+};
+
+int runEquilibrium(const EquilibriumOptions& o) {
+    const Scenario base = loadScenario(o.scenario, o.sets);
+    makeDir(o.out);
+    std::string key = "radius";
+    std::vector<double> values;
+    if (!o.sweep.empty()) {
+        const auto eq = o.sweep.find('=');
+        if (eq == std::string::npos) {
+            throw InputError("--sweep '" + o.sweep +
+                             "': expected radius=START:STEP:END, speed=... or superelevation=...");
+        }
+        key = o.sweep.substr(0, eq);
+        if (key != "radius" && key != "speed" && key != "superelevation") {
+            throw InputError("--sweep: unknown quantity '" + key +
+                             "' (radius [m], speed [m/s] or superelevation [deg])");
+        }
+        values = parseRange(o.sweep.substr(eq + 1), "--sweep " + key);
+    }
+    CsvWriter csv(o.out + "/equilibrium.csv", equilibriumColumns(), 12);
+    ProgressBar bar("equilibrium", o.quiet);
+    StateVector seed = StateVector::Zero();
+    bool haveSeed = false;
+    const std::size_t n = values.empty() ? 1 : values.size();
+    int failures = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<std::string> sets = o.sets;
+        if (!values.empty()) {
+            const std::string k = key == "radius"  ? "track.radius_m"
+                                  : key == "speed" ? "speed_mps"
+                                                   : "track.superelevation_deg";
+            std::ostringstream v;
+            v.precision(17);
+            v << values[i];
+            sets.push_back(k + "=" + v.str());
+        }
+        const Scenario s = loadScenario(o.scenario, sets);
+        ModelSetup m = buildModel(s, o.model);
+        if (i == 0) {
+            for (const auto& w : m.warnings) printWarning(w);
+        }
+        try {
+            const EquilibriumPoint p =
+                settleAndSolve(m, s, haveSeed ? seed : initialState(s), haveSeed);
+            csv.addRow(equilibriumRow(s, m.parameters, p));
+            csv.flush();
+            seed = p.equilibrium.y;
+            haveSeed = true;
+            if (n == 1) {
+                printEquilibrium(std::cout, s, m.parameters, p);
+                writeStateCsv(o.out + "/final_state.csv", p.equilibrium.y);
+            }
+        } catch (const SolverError& e) {
+            ++failures;
+            std::cerr << "error: " << describePoint(s) << ": " << e.what() << "\n";
+            if (n == 1) return kExitSolverFailure;
+        }
+        bar.update(static_cast<double>(i + 1) / static_cast<double>(n), 0);
+    }
+    bar.done();
+    csv.flush();
+    std::cout << "results in " << o.out << "/equilibrium.csv\n";
+    if (!values.empty()) plotIfWanted(o);
+    return failures ? kExitSolverFailure : kExitOk;
+}
+
+// ---------------------------------------------------------------- eigen
+
+struct EigenOptions : CommonOptions {
+    std::string speeds;
+};
+
+int runEigen(const EigenOptions& o) {
+    const Scenario s = loadScenario(o.scenario, o.sets);
+    const std::vector<double> speeds =
+        parseRange(o.speeds.empty() ? s.analysis.speeds : o.speeds, "--speeds");
+    if (speeds.size() < 2) throw InputError("--speeds: give a range start:step:end of 2+ speeds");
+    ModelSetup m = buildModel(s, o.model);
+    for (const auto& w : m.warnings) printWarning(w);
+    makeDir(o.out);
+    ProgressBar bar("eigen", o.quiet);
+    const LinearCriticalReport rep =
+        linearCriticalSpeed(m, s, speeds, [&bar](double f, double) { bar.update(f, 0); });
+    bar.done();
+    writeEigenFiles(o.out, rep);
+    for (const auto& c : rep.result.otherCrossings) std::cout << "note: " << c << "\n";
+    plotIfWanted(o);
+    if (!rep.result.found) {
+        std::cerr << "error: " << rep.notFoundMessage << "\n";
+        return kExitSolverFailure;
+    }
+    std::printf("linear critical speed: %.2f m/s (%.3f Hz)\n", rep.result.speed_mps,
+                rep.result.frequency_Hz);
+    return kExitOk;
+}
+
+// ---------------------------------------------------------------- critical-speed
+
+struct CriticalOptions : CommonOptions {
+    bool nonlinear = false;
+    bool linear = false;
+    double startSpeed = 0;
+    double rate = 0;
+    std::vector<double> steps;
+    double hold = 0;
+};
+
+int runCritical(const CriticalOptions& o) {
+    Scenario s = loadScenario(o.scenario, o.sets);
+    if (!o.nonlinear && !o.linear) {
+        throw InputError("bogie critical-speed: choose --nonlinear and/or --linear");
+    }
+    if (o.rate != 0) s.speedRate_mps2 = o.rate;
+    if (o.startSpeed > 0) s.analysis.startSpeed_mps = o.startSpeed;
+    if (!o.steps.empty()) s.analysis.steps_mps = o.steps;
+    if (o.hold > 0) s.analysis.hold_s = o.hold;
+    makeDir(o.out);
+    ModelSetup m = buildModel(s, o.model);
+    for (const auto& w : m.warnings) printWarning(w);
+    ProgressBar bar("critical-speed", o.quiet);
+    const CriticalSpeedsReport rep =
+        criticalSpeeds(m, s, o.out, o.linear || !s.analysis.startSpeed_mps, o.nonlinear,
+                       [&bar](double f, double t) { bar.update(f, t); });
+    bar.done();
+    writeFileAtomically(o.out + "/critical_speed.json", rep.json.dump(2) + "\n");
+    for (const auto& line : rep.lines) std::cout << line << "\n";
+    plotIfWanted(o);
+    if (o.nonlinear) {
+        if (!rep.nonlinearFound) {
+            std::cerr << "error: " << rep.nonlinearMessage << "\n";
+            return kExitSolverFailure;
+        }
+        std::printf("nonlinear critical speed: %.2f m/s\n", rep.nonlinearSpeed_mps);
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+void registerStabilityCommands(CLI::App& app, Context& ctx) {
+    {
+        auto o = std::make_shared<EquilibriumOptions>();
+        CLI::App* sub = app.add_subcommand(
+            "equilibrium", "Steady state of a scenario by Newton's method (from a settled run), "
+                           "optionally swept over radius, speed or superelevation");
+        addCommon(sub, *o);
+        sub->add_option("--sweep", o->sweep,
+                        "QUANTITY=START:STEP:END with QUANTITY radius [m], speed [m/s] or "
+                        "superelevation [deg]");
+        sub->callback([&ctx, o]() { ctx.action = [o]() { return runEquilibrium(*o); }; });
+    }
+    {
+        auto o = std::make_shared<EigenOptions>();
+        CLI::App* sub = app.add_subcommand(
+            "eigen", "Eigenvalues at the equilibrium against speed, and the linear critical speed");
+        addCommon(sub, *o);
+        sub->add_option("--speeds", o->speeds,
+                        "START:STEP:END [m/s] (default: the scenario's analysis.speeds_mps)");
+        sub->callback([&ctx, o]() { ctx.action = [o]() { return runEigen(*o); }; });
+    }
+    {
+        auto o = std::make_shared<CriticalOptions>();
+        CLI::App* sub = app.add_subcommand(
+            "critical-speed",
+            "Nonlinear critical speed by adiabatic speed reduction (and the linear one), and the "
+            "step protocol for hysteresis");
+        addCommon(sub, *o);
+        sub->add_flag("--nonlinear", o->nonlinear, "find the nonlinear critical speed");
+        sub->add_flag("--linear", o->linear, "also find the linear critical speed");
+        sub->add_option("--start-speed", o->startSpeed,
+                        "start on the hunting attractor at this speed [m/s] (default: "
+                        "analysis.start_speed_mps, else linear critical speed + 10)");
+        sub->add_option("--rate", o->rate,
+                        "speed reduction rate [m/s per s], negative (default: "
+                        "ramps.speed_mps.rate, else -0.5)");
+        sub->add_option("--steps", o->steps,
+                        "step protocol: speeds held in turn [m/s], e.g. 50,49,48,50")
+            ->delimiter(',');
+        sub->add_option("--hold-s", o->hold, "time held at each step [s] (default 10)");
+        sub->callback([&ctx, o]() { ctx.action = [o]() { return runCritical(*o); }; });
+    }
+}
+
+}  // namespace bogie::cli

@@ -1,0 +1,67 @@
+#include "bogie/io/gnuplot.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+#include <fstream>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+
+namespace bogie {
+
+bool gnuplotAvailable() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+namespace {
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+    return q + "'";
+}
+}  // namespace
+
+void runGnuplot(const std::string& script) {
+    if (!gnuplotAvailable()) {
+        throw InputError("gnuplot is not installed; install the Debian package gnuplot-nox "
+                         "(scripts/install-deps.sh does) to get PNG plots");
+    }
+    char tmpl[] = "/tmp/bogie-gnuplot-XXXXXX";
+    const int fd = ::mkstemp(tmpl);
+    if (fd < 0) throw InputError("cannot create a temporary file for gnuplot");
+    ::close(fd);
+    {
+        std::ofstream f(tmpl);
+        f << "set terminal pngcairo size 1000,650 noenhanced font 'Sans,10'\n" << script << "\n";
+    }
+    const std::string errFile = std::string(tmpl) + ".err";
+    const std::string cmd = "gnuplot " + std::string(tmpl) + " 2>" + errFile;
+    const int rc = std::system(cmd.c_str());
+    std::ifstream e(errFile);
+    std::stringstream err;
+    err << e.rdbuf();
+    std::remove(tmpl);
+    std::remove(errFile.c_str());
+    if (rc != 0) throw InputError("gnuplot failed: " + err.str());
+}
+
+void linePlot(const std::string& out, const std::string& title, const std::string& xlabel,
+              const std::string& ylabel, const std::vector<PlotSeries>& series,
+              const std::string& extra) {
+    std::ostringstream s;
+    s << "set output " << quote(out) << "\n"
+      << "set title " << quote(title) << "\n"
+      << "set xlabel " << quote(xlabel) << "\n"
+      << "set ylabel " << quote(ylabel) << "\n"
+      << "set grid\nset key outside right top\nset datafile separator ','\n"
+      << extra << "\n"
+      << "plot ";
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const auto& p = series[i];
+        s << (i ? ", \\\n     " : "") << quote(p.file) << " skip 1 using " << p.using_
+          << " with " << p.style << " title " << quote(p.title);
+    }
+    s << "\n";
+    runGnuplot(s.str());
+}
+
+}  // namespace bogie
