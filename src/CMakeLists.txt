@@ -18,6 +18,7 @@ add_library(bogie_core
   analysis/nonlinear_critical.cpp
   analysis/spectrum.cpp
   analysis/stability_jobs.cpp
+  analysis/sweep.cpp
   io/gnuplot.cpp
   io/result_plots.cpp
   io/csv_writer.cpp
@@ -37,6 +38,9 @@ add_executable(bogie
   cli/cmd_table.cpp
   cli/cmd_simulate.cpp
   cli/cmd_stability.cpp
+  cli/cmd_sweep_plot.cpp
 )
+find_package(Threads REQUIRED)
+target_link_libraries(bogie_core PUBLIC Threads::Threads)
 target_link_libraries(bogie PRIVATE bogie_core bogie_warnings CLI11::CLI11)
 set_target_properties(bogie PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

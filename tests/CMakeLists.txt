@@ -13,6 +13,7 @@ endfunction()
 bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cpp)
 bogie_add_test(test_scenario scenario/test_scenario.cpp)
 bogie_add_test(test_reference reference/test_reference_model.cpp)
+bogie_add_test(test_stability stability/test_stability.cpp)
 bogie_add_test(test_cli cli/test_cli_table.cpp)
 add_dependencies(test_cli bogie)
 

@@ -86,15 +86,40 @@ CriticalSpeedResult findLinearCriticalSpeed(BogieModel& model, const OperatingPo
     for (std::size_t i = 0; i < speeds.size(); ++i) {
         OperatingPoint op = base;
         op.speed_mps = speeds[i];
-        EigenPoint e = analyseSpeed(model, op, seed, band);
-        seed = e.equilibrium.y;
-        r.scan.push_back(std::move(e));
+        // Newton from the previous equilibrium; if that fails, continue in four sub-steps from the
+        // previous speed (the equilibrium moves fast near flange contact). A speed whose
+        // equilibrium cannot be found is skipped and reported.
+        std::optional<EigenPoint> e;
+        try {
+            e = analyseSpeed(model, op, seed, band);
+        } catch (const SolverError&) {
+            const double vPrev = r.scan.empty() ? speeds[i] : r.scan.back().speed_mps;
+            StateVector y = seed;
+            try {
+                for (int k = 1; k <= 4; ++k) {
+                    OperatingPoint sub = base;
+                    sub.speed_mps = vPrev + (speeds[i] - vPrev) * k / 4.0;
+                    e = analyseSpeed(model, sub, y, band);
+                    y = e->equilibrium.y;
+                }
+            } catch (const SolverError& err) {
+                e.reset();
+                std::ostringstream msg;
+                msg << "no equilibrium found at " << speeds[i] << " m/s (" << err.what()
+                    << "); speed skipped";
+                r.otherCrossings.push_back(msg.str());
+            }
+        }
         if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(speeds.size()));
-        if (!crossing && i > 0 && realPart(r.scan[i - 1]) < 0 && realPart(r.scan[i]) >= 0) {
-            crossing = i;
+        if (!e) continue;
+        seed = e->equilibrium.y;
+        r.scan.push_back(std::move(*e));
+        const std::size_t j = r.scan.size() - 1;
+        if (!crossing && j > 0 && realPart(r.scan[j - 1]) < 0 && realPart(r.scan[j]) >= 0) {
+            crossing = j;
         }
         // Other modes (not hunting) that cross the axis between the previous speed and this one.
-        if (i > 0) {
+        if (j > 0) {
             auto maxOther = [](const EigenPoint& p) {
                 double m = -1e300;
                 for (const Mode& md : p.modes) {
@@ -104,15 +129,15 @@ CriticalSpeedResult findLinearCriticalSpeed(BogieModel& model, const OperatingPo
                 }
                 return m;
             };
-            const double a = maxOther(r.scan[i - 1]);
-            const double b = maxOther(r.scan[i]);
+            const double a = maxOther(r.scan[j - 1]);
+            const double b = maxOther(r.scan[j]);
             if (a < 0 && b >= 0) {
-                for (const Mode& md : r.scan[i].modes) {
+                for (const Mode& md : r.scan[j].modes) {
                     if (!md.huntingCandidate && md.lambda.real() >= 0) {
                         std::ostringstream s;
                         s << "a non-hunting mode (dominant " << stateName(md.dominantState) << ", "
                           << md.frequency_Hz << " Hz) crosses the imaginary axis between "
-                          << speeds[i - 1] << " and " << speeds[i] << " m/s";
+                          << r.scan[j - 1].speed_mps << " and " << r.scan[j].speed_mps << " m/s";
                         r.otherCrossings.push_back(s.str());
                         break;
                     }
@@ -120,9 +145,12 @@ CriticalSpeedResult findLinearCriticalSpeed(BogieModel& model, const OperatingPo
             }
         }
     }
+    if (r.scan.empty()) {
+        throw SolverError("no equilibrium found at any speed of the range");
+    }
     if (!crossing) return r;
     // Bisection between the stable and the unstable speed.
-    double lo = speeds[*crossing - 1], hi = speeds[*crossing];
+    double lo = r.scan[*crossing - 1].speed_mps, hi = r.scan[*crossing].speed_mps;
     StateVector yLo = r.scan[*crossing - 1].equilibrium.y;
     Mode atHi = *leastDampedHunting(r.scan[*crossing].modes);
     while (hi - lo > tol) {

@@ -1,7 +1,9 @@
 #include "bogie/analysis/equilibrium.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "bogie/common/errors.h"
@@ -11,14 +13,19 @@ namespace bogie {
 Jacobian finiteDifferenceJacobian(BogieModel& model, double t, const StateVector& y, double h) {
     Jacobian J;
     StateVector yp = y, ym = y, fp, fm;
-    for (int j = 0; j < kNumStates; ++j) {
-        yp[j] = y[j] + h;
-        ym[j] = y[j] - h;
-        model.rhs(t, yp, fp);
-        model.rhs(t, ym, fm);
-        J.col(j) = (fp - fm) / (2 * h);
-        yp[j] = y[j];
-        ym[j] = y[j];
+    try {
+        for (int j = 0; j < kNumStates; ++j) {
+            yp[j] = y[j] + h;
+            ym[j] = y[j] - h;
+            model.rhs(t, yp, fp);
+            model.rhs(t, ym, fm);
+            J.col(j) = (fp - fm) / (2 * h);
+            yp[j] = y[j];
+            ym[j] = y[j];
+        }
+    } catch (const DerailmentError& e) {
+        throw SolverError(std::string("Jacobian at a state on the edge of the contact table: ") +
+                          e.what());
     }
     return J;
 }
@@ -39,23 +46,33 @@ EquilibriumResult findEquilibrium(BogieModel& model, double t, const StateVector
         double lambda = 1.0;
         StateVector yTry, fTry;
         double fTryNorm = 0;
-        for (int k = 0; k < 12; ++k) {
+        bool accepted = false;
+        for (int k = 0; k < 20; ++k) {
             yTry = r.y + lambda * dy;
-            model.rhs(t, yTry, fTry);
-            fTryNorm = fTry.lpNorm<Eigen::Infinity>();
-            if (fTryNorm < fnorm || k == 11) break;
+            try {
+                model.rhs(t, yTry, fTry);
+                fTryNorm = fTry.lpNorm<Eigen::Infinity>();
+            } catch (const DerailmentError&) {
+                fTryNorm = std::numeric_limits<double>::infinity();  // outside the table: shorter
+            }
+            if (fTryNorm < fnorm) {
+                accepted = true;
+                break;
+            }
             lambda *= 0.5;
         }
+        if (!accepted) break;  // no descent along the Newton direction
         r.y = yTry;
         f = fTry;
         fnorm = fTryNorm;
         r.lastStepNorm = (lambda * dy).lpNorm<Eigen::Infinity>();
-        if (r.lastStepNorm < s.stepTolerance || fnorm < 1e-14) {
-            r.converged = fnorm < s.residualTolerance;
-            break;
-        }
+        if (r.lastStepNorm < s.stepTolerance || fnorm < 1e-14) break;
     }
+    r.iterations = std::min(r.iterations, s.maxIterations);
     r.residualNorm = fnorm;
+    // Converged when the residual is small: a Newton step that cannot reduce it any further has
+    // reached rounding level (the linear table interpolation limits |f| to ~1e-12).
+    r.converged = fnorm < s.residualTolerance;
     if (!r.converged) {
         std::ostringstream m;
         m << "Newton's method did not converge to an equilibrium after " << r.iterations

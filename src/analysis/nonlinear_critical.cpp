@@ -77,7 +77,13 @@ NonlinearCriticalResult findNonlinearCriticalSpeed(BogieModel& model, TimeIntegr
         return r;
     }
     r.startAmplitude_m = huntingAmplitude(rec, s.detector.window_s);
-    r.huntingAtStart = r.startAmplitude_m > s.detector.threshold_m;
+    // Hunting = above the threshold and not decaying: the window before held at most twice the
+    // amplitude (a transient from a far-away start state decays much faster than that).
+    const double tEnd = rec.t.empty() ? 0 : rec.t.back();
+    const double before = halfRange(rec.t, rec.series(st::q1), tEnd - 2 * s.detector.window_s,
+                                    tEnd - s.detector.window_s);
+    r.huntingAtStart =
+        r.startAmplitude_m > s.detector.threshold_m && r.startAmplitude_m > 0.5 * before;
     r.stateAtStart = sr.finalState;
     if (!r.huntingAtStart) return r;
     // 2. Decelerate until the envelope dies.

@@ -74,6 +74,7 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
             p.equilibrium = findEquilibrium(*m.model, 0.0, y0);
             done = true;
         } catch (const SolverError&) {
+        } catch (const DerailmentError&) {
         }
     }
     if (!done) {

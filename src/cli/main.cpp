@@ -37,13 +37,10 @@ int main(int argc, char** argv) {
     cli::registerTableCommands(app, ctx);
     cli::registerSimulateCommand(app, ctx);
     cli::registerStabilityCommands(app, ctx);
-    cli::registerPlannedCommand(app, ctx, "sweep", "Critical speeds against curve radius",
-                                "stability-analyses issue");
     cli::registerPlannedCommand(app, ctx, "compare",
                                 "Multibody model against the hand-derived equations",
                                 "comparison issue");
-    cli::registerPlannedCommand(app, ctx, "plot", "PNG figures of a result folder (gnuplot)",
-                                "stability-analyses issue");
+    cli::registerSweepAndPlotCommands(app, ctx);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -164,7 +164,13 @@ std::vector<std::string> plotResultFolder(const std::string& dir) {
                   {f, "1:($4*1000)", "rear wheelset q3"},
                   {f, "1:($5*1000)", "bogie frame q5"}});
     }
-    if (has("critical_speeds.csv")) {
+    if (has("critical_speeds.csv") && [&] {
+            const Table t = readCsv(dir + "/critical_speeds.csv");
+            for (const auto& r : t.rows) {
+                if (std::isfinite(r[2]) || std::isfinite(r[4])) return true;
+            }
+            return false;
+        }()) {
         const std::string f = dir + "/critical_speeds.csv";
         linePlot(png("critical_speeds.png"), "Critical speeds against curve radius",
                  "curve radius R [m]", "critical speed [m/s]",

@@ -1,0 +1,112 @@
+// `bogie sweep critical-speeds|merge` and `bogie plot DIR`.
+
+#include <cstdio>
+#include <iostream>
+
+#include "bogie/analysis/sweep.h"
+#include "bogie/common/errors.h"
+#include "bogie/io/gnuplot.h"
+#include "bogie/io/result_plots.h"
+#include "bogie/scenario/scenario.h"
+#include "commands.h"
+
+namespace bogie::cli {
+
+namespace {
+
+struct SweepOptions {
+    std::string scenario, model, out, radii, shard;
+    std::vector<std::string> sets;
+    int jobs = 1;
+    bool noPlots = false;
+};
+
+void printPoint(const SweepPoint& p, int done, int total, bool resumed) {
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "[%d/%d] R = %.0f m: linear %.2f m/s (%.3f Hz), nonlinear %.2f m/s %s%s%s%s\n",
+                  done, total, p.radius_m, p.linear_mps, p.linearFrequency_Hz, p.nonlinear_mps,
+                  p.bifurcation.c_str(), resumed ? " (already done, resumed)" : "",
+                  p.message.empty() ? "" : " -- ", p.message.c_str());
+    std::cerr << b;
+}
+
+int runSweep(const SweepOptions& o) {
+    SweepSettings s;
+    s.scenarioPath = o.scenario;
+    s.overrides = o.sets;
+    s.model = o.model;
+    s.radii_m = parseRange(o.radii, "--radii");
+    s.jobs = o.jobs;
+    s.outDir = o.out;
+    if (!o.shard.empty()) {
+        if (std::sscanf(o.shard.c_str(), "%d/%d", &s.shardIndex, &s.shardCount) != 2) {
+            throw InputError("--shard '" + o.shard + "': expected i/n, e.g. 2/4");
+        }
+    }
+    const auto points = runCriticalSpeedSweep(s, printPoint);
+    std::cout << "radius_m,linear_critical_speed_mps,nonlinear_critical_speed_mps,bifurcation\n";
+    for (const auto& p : points) {
+        std::printf("%.0f,%.2f,%.2f,%s\n", p.radius_m, p.linear_mps, p.nonlinear_mps,
+                    p.bifurcation.c_str());
+    }
+    std::cout << "results in " << o.out << "/critical_speeds.csv\n";
+    if (!o.noPlots && gnuplotAvailable()) {
+        for (const auto& f : plotResultFolder(o.out)) std::cout << "figure: " << f << "\n";
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
+    CLI::App* sweep = app.add_subcommand("sweep", "Parameter sweeps");
+    sweep->require_subcommand(1);
+    {
+        auto o = std::make_shared<SweepOptions>();
+        CLI::App* sub = sweep->add_subcommand(
+            "critical-speeds",
+            "Linear and nonlinear critical speeds against curve radius (report Fig. 5.21); "
+            "parallel, resumable, shardable");
+        sub->add_option("SCENARIO", o->scenario, "scenario YAML file")->required();
+        sub->add_option("--radii", o->radii, "START:STEP:END [m]")->required();
+        sub->add_option("--jobs,-j", o->jobs, "worker threads")->check(CLI::Range(1, 256));
+        sub->add_option("--shard", o->shard, "i/n: run only points with index = i-1 mod n");
+        sub->add_option("--model", o->model, "reference | simbody")
+            ->check(CLI::IsMember({"reference", "simbody"}));
+        sub->add_option("--out", o->out, "output folder (created; rerun to resume)")->required();
+        sub->add_option("--set", o->sets, "override a scenario value: KEY=VALUE");
+        sub->add_flag("--no-plots", o->noPlots, "no PNG figure");
+        sub->callback([&ctx, o]() { ctx.action = [o]() { return runSweep(*o); }; });
+    }
+    {
+        auto dirs = std::make_shared<std::vector<std::string>>();
+        auto out = std::make_shared<std::string>();
+        CLI::App* sub = sweep->add_subcommand("merge", "Join the folders of sharded sweeps");
+        sub->add_option("DIRS", *dirs, "sweep folders")->required();
+        sub->add_option("--out", *out, "merged folder")->required();
+        sub->callback([&ctx, dirs, out]() {
+            ctx.action = [dirs, out]() {
+                const auto pts = mergeSweep(*dirs, *out);
+                std::cout << "merged " << pts.size() << " points into " << *out
+                          << "/critical_speeds.csv\n";
+                if (gnuplotAvailable()) plotResultFolder(*out);
+                return static_cast<int>(kExitOk);
+            };
+        });
+    }
+    {
+        auto dir = std::make_shared<std::string>();
+        CLI::App* sub = app.add_subcommand(
+            "plot", "PNG figures (gnuplot) of any result folder, titled, with units");
+        sub->add_option("DIR", *dir, "result folder")->required();
+        sub->callback([&ctx, dir]() {
+            ctx.action = [dir]() {
+                for (const auto& f : plotResultFolder(*dir)) std::cout << "figure: " << f << "\n";
+                return static_cast<int>(kExitOk);
+            };
+        });
+    }
+}
+
+}  // namespace bogie::cli

@@ -1,0 +1,209 @@
+// Tests of the stability analyses on the reference model (report ch. 5.1): linear critical speed
+// from eigenvalues against the report and against time simulation, Newton equilibria against long
+// settled runs, the nonlinear critical speed (short variant), spectra, and bad input.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bogie/analysis/eigen_analysis.h"
+#include "bogie/analysis/nonlinear_critical.h"
+#include "bogie/analysis/signal.h"
+#include "bogie/analysis/spectrum.h"
+#include "bogie/analysis/stability_jobs.h"
+#include "bogie/common/errors.h"
+#include "bogie/models/reference_model.h"
+#include "support/temp_dir.h"
+
+using namespace bogie;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::shared_ptr<const RsgeoTable> dytsi() {
+    static auto t = std::make_shared<const RsgeoTable>(
+        RsgeoTable::read(BOGIE_TEST_DATA_DIR "/tables/report-equivalent.dat"));
+    return t;
+}
+
+ReferenceModel reportModel() {
+    return ReferenceModel(loadParameters(BOGIE_TEST_DATA_DIR "/parameters/report.yaml"), dytsi());
+}
+
+std::vector<double> range(double a, double step, double b) {
+    std::vector<double> v;
+    for (double x = a; x <= b + 1e-9; x += step) v.push_back(x);
+    return v;
+}
+
+SolverSettings bdf() {
+    SolverSettings s;
+    s.name = "bdf";
+    s.rtol = 1e-8;
+    s.atol = 1e-9;
+    return s;
+}
+
+}  // namespace
+
+// Report Fig. 5.10: the hunting pair crosses the imaginary axis at v = 117.3 m/s. With the
+// report-equivalent table we must land within 0.5 m/s (the acceptance); the frequency at
+// the crossing is that of the kinematic-hunting branch, between 4 and 6 Hz.
+TEST(LinearCriticalSpeed, StraightTrackMatchesReport) {
+    ReferenceModel m = reportModel();
+    OperatingPoint op;
+    const CriticalSpeedResult r =
+        findLinearCriticalSpeed(m, op, range(100, 1, 130), StateVector::Zero());
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.speed_mps, 117.3, 0.5);
+    EXPECT_GT(r.frequency_Hz, 4.0);
+    EXPECT_LT(r.frequency_Hz, 6.0);
+    // The frame pitch pair is on the imaginary axis at every speed (undamped in the report's
+    // equations) and must never be taken for hunting.
+    for (const EigenPoint& e : r.scan) {
+        bool pitchSeen = false;
+        for (const Mode& md : e.modes) {
+            if (md.dominantState == st::q14 && md.frequency_Hz > 1) {
+                pitchSeen = true;
+                EXPECT_FALSE(md.huntingCandidate);
+                EXPECT_NEAR(md.lambda.real(), 0.0, 1e-8);
+            }
+        }
+        EXPECT_TRUE(pitchSeen);
+    }
+}
+
+// The linear critical speed agrees with time simulation: a small perturbation (q1 = 0.02 mm,
+// far inside the linear range of the attractor) decays 1 m/s below it and grows 1 m/s above it.
+// Growth/decay is measured as the ratio of the envelope of the last 2 s to that of seconds 2-4
+// (after the fast transients); the eigenvalue real part there is about -+0.08 1/s, i.e. a ratio of
+// about exp(-+0.08*14) = 0.33 / 3; we only require < 0.9 and > 1.1.
+TEST(LinearCriticalSpeed, AgreesWithTimeSimulation) {
+    ReferenceModel m = reportModel();
+    OperatingPoint op;
+    const CriticalSpeedResult r =
+        findLinearCriticalSpeed(m, op, range(115, 1, 120), StateVector::Zero());
+    ASSERT_TRUE(r.found);
+    for (double dv : {-1.0, 1.0}) {
+        OperatingProgram p;
+        p.start.speed_mps = r.speed_mps + dv;
+        m.setProgram(p);
+        StateVector y0 = r.scan.front().equilibrium.y;
+        y0[st::q1] += 2e-5;
+        auto integ = makeSundialsIntegrator(m, bdf());
+        TrajectoryRecorder rec;
+        runSimulation(m, *integ, 0, y0, 18.0, 1e-3, &rec);
+        const auto q1 = rec.series(st::q1);
+        const double early = halfRange(rec.t, q1, 2, 4);
+        const double late = halfRange(rec.t, q1, 16, 18);
+        if (dv < 0) {
+            EXPECT_LT(late / early, 0.9) << "not decaying 1 m/s below " << r.speed_mps;
+        } else {
+            EXPECT_GT(late / early, 1.1) << "not growing 1 m/s above " << r.speed_mps;
+        }
+    }
+}
+
+// Newton's equilibrium equals the end state of a long settled simulation to 1e-6 m (acceptance):
+// curve R = 1000 m, 2 deg, 30 m/s, 20 s of simulation.
+TEST(Equilibrium, NewtonEqualsLongSettledRun) {
+    ReferenceModel m = reportModel();
+    OperatingProgram p;
+    p.start.speed_mps = 30;
+    p.start.curvature_per_m = 1e-3;
+    p.start.superelevation_rad = 2 * M_PI / 180;
+    m.setProgram(p);
+    auto integ = makeSundialsIntegrator(m, bdf());
+    TrajectoryRecorder rec;
+    const SimulationResult sim = runSimulation(m, *integ, 0, StateVector::Zero(), 20.0, 1e-2, &rec);
+    const EquilibriumResult eq = findEquilibrium(m, 0, StateVector::Zero());
+    ASSERT_TRUE(eq.converged);
+    for (int k : {1, 3, 5, 9, 10, 13}) {
+        EXPECT_NEAR(eq.y[st::q(k)], sim.finalState[st::q(k)], 1e-6) << "q" << k;
+    }
+    for (int k : {2, 4, 6}) {
+        EXPECT_NEAR(eq.y[st::q(k)], sim.finalState[st::q(k)], 1e-6) << "q" << k;  // rad
+    }
+    EXPECT_LT(eq.residualNorm, 1e-8);
+}
+
+// Short variant of the report's adiabatic speed reduction (Fig. 5.11/5.12: 53.97 m/s): start on
+// the 130 m/s hunting attractor state, settle 3 s at 58 m/s, reduce at 0.5 m/s per s. Acceptance:
+// within 2 m/s of 53.97 m/s. The full run from 130 m/s is `bogie critical-speed
+// examples/scenarios/straight.yaml --nonlinear --linear` (README).
+TEST(NonlinearCriticalSpeed, StraightTrackShortVariant) {
+    ReferenceModel m = reportModel();
+    auto integ = makeSundialsIntegrator(m, bdf());
+    NonlinearSearchSettings s;
+    s.start.speed_mps = 58;
+    s.settle_s = 3;
+    s.rate_mps2 = -0.5;
+    s.minSpeed_mps = 40;
+    const StateVector y0 = readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv");
+    const NonlinearCriticalResult r = findNonlinearCriticalSpeed(m, *integ, y0, s);
+    ASSERT_TRUE(r.huntingAtStart);
+    EXPECT_GT(r.startAmplitude_m, 5e-3);
+    ASSERT_TRUE(r.found);
+    EXPECT_NEAR(r.speed_mps, 53.97, 2.0);
+    EXPECT_LT(r.deadSpeed_mps, r.speed_mps);  // the decay follows the collapse
+}
+
+// Power spectrum of an analytic signal: a 5.7 Hz sine plus a weaker 2 Hz one, sampled at 1 kHz for
+// 4 s (frequency resolution 0.25 Hz): the parabolic peak interpolation finds 5.7 Hz to 0.02 Hz.
+TEST(Spectrum, DominantFrequencyOfSines) {
+    std::vector<double> x;
+    for (int i = 0; i < 4000; ++i) {
+        const double t = i * 1e-3;
+        x.push_back(3e-3 * std::sin(2 * M_PI * 5.7 * t) + 1e-3 * std::sin(2 * M_PI * 2 * t) + 1e-4);
+    }
+    const Spectrum s = powerSpectrum(x, 1e-3);
+    EXPECT_NEAR(s.dominant_Hz, 5.7, 0.02);
+    // Parseval check on the discrete spectrum: integral of the PSD ~ variance (Hann window
+    // normalised by sum w^2), to 5 %.
+    double integral = 0;
+    for (std::size_t k = 0; k < s.power.size(); ++k) integral += s.power[k] * 0.25;
+    const double variance = 0.5 * (9e-6 + 1e-6);
+    EXPECT_NEAR(integral / variance, 1.0, 0.05);
+}
+
+TEST(StabilityBadInput, RangesAndNoCrossing) {
+    EXPECT_THROW(parseRange("130:0.1:100", "--speeds"), InputError);
+    EXPECT_THROW(parseRange("100:0:130", "--speeds"), InputError);
+    EXPECT_THROW(parseRange("100:-1:130", "--speeds"), InputError);
+    EXPECT_THROW(parseRange("a:1:3", "--speeds"), InputError);
+    EXPECT_THROW(parseRange("1:2", "--speeds"), InputError);
+    try {
+        parseRange("130:0.1:100", "--speeds");
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("reversed"));
+    }
+    EXPECT_EQ(parseRange("100:0.1:130", "x").size(), 301u);
+    // A speed range that never crosses: the result says not found.
+    ReferenceModel m = reportModel();
+    const CriticalSpeedResult r =
+        findLinearCriticalSpeed(m, OperatingPoint{}, range(60, 5, 80), StateVector::Zero());
+    EXPECT_FALSE(r.found);
+    EXPECT_THROW(findLinearCriticalSpeed(m, OperatingPoint{}, {80, 70}, StateVector::Zero()),
+                 InputError);
+}
+
+TEST(StabilityBadInput, NewtonNotConverging) {
+    // One Newton iteration from a state far from equilibrium cannot converge: a SolverError whose
+    // message names the iteration count and the residual.
+    ReferenceModel m = reportModel();
+    OperatingProgram p;
+    p.start.speed_mps = 50;
+    m.setProgram(p);
+    StateVector y = StateVector::Zero();
+    y[st::q1] = 5e-3;
+    y[st::q2_dot] = 0.3;
+    NewtonSettings ns;
+    ns.maxIterations = 1;
+    try {
+        findEquilibrium(m, 0, y, ns);
+        FAIL();
+    } catch (const SolverError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("did not converge"));
+        EXPECT_THAT(e.what(), HasSubstr("residual"));
+    }
+}
