@@ -105,7 +105,8 @@ TEST(LinearCriticalSpeed, AgreesWithTimeSimulation) {
 }
 
 // Newton's equilibrium equals the end state of a long settled simulation to 1e-6 m (acceptance):
-// curve R = 1000 m, 2 deg, 30 m/s, 20 s of simulation.
+// curve R = 1000 m, 2 deg, 30 m/s, 100 s of simulation (the car body roll mode, -0.104 +- 1.40i
+// 1/s, decays with a 9.6 s time constant: after 100 s its trace is below 1e-7 m).
 TEST(Equilibrium, NewtonEqualsLongSettledRun) {
     ReferenceModel m = reportModel();
     OperatingProgram p;
@@ -115,7 +116,7 @@ TEST(Equilibrium, NewtonEqualsLongSettledRun) {
     m.setProgram(p);
     auto integ = makeSundialsIntegrator(m, bdf());
     TrajectoryRecorder rec;
-    const SimulationResult sim = runSimulation(m, *integ, 0, StateVector::Zero(), 20.0, 1e-2, &rec);
+    const SimulationResult sim = runSimulation(m, *integ, 0, StateVector::Zero(), 100.0, 0.1, &rec);
     const EquilibriumResult eq = findEquilibrium(m, 0, StateVector::Zero());
     ASSERT_TRUE(eq.converged);
     for (int k : {1, 3, 5, 9, 10, 13}) {
@@ -128,18 +129,19 @@ TEST(Equilibrium, NewtonEqualsLongSettledRun) {
 }
 
 // Short variant of the report's adiabatic speed reduction (Fig. 5.11/5.12: 53.97 m/s): start on
-// the 130 m/s hunting attractor state, settle 3 s at 58 m/s, reduce at 0.5 m/s per s. Acceptance:
+// the hunting attractor at 60 m/s (tests/data/hunting-60mps-state.csv: the end of a 140 s run
+// decelerating from 130 m/s at 0.5 m/s per s), settle 3 s, reduce at 0.5 m/s per s. Acceptance:
 // within 2 m/s of 53.97 m/s. The full run from 130 m/s is `bogie critical-speed
 // examples/scenarios/straight.yaml --nonlinear --linear` (README).
 TEST(NonlinearCriticalSpeed, StraightTrackShortVariant) {
     ReferenceModel m = reportModel();
     auto integ = makeSundialsIntegrator(m, bdf());
     NonlinearSearchSettings s;
-    s.start.speed_mps = 58;
+    s.start.speed_mps = 60;
     s.settle_s = 3;
     s.rate_mps2 = -0.5;
     s.minSpeed_mps = 40;
-    const StateVector y0 = readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv");
+    const StateVector y0 = readStateFile(BOGIE_TEST_DIR "/data/hunting-60mps-state.csv");
     const NonlinearCriticalResult r = findNonlinearCriticalSpeed(m, *integ, y0, s);
     ASSERT_TRUE(r.huntingAtStart);
     EXPECT_GT(r.startAmplitude_m, 5e-3);
