@@ -4,6 +4,16 @@ add_library(bogie_core
   common/paths.cpp
   rsgeo/rsgeo_table.cpp
   rsgeo/table_summary.cpp
+  profiles/profile.cpp
+  profiles/smoothing_spline.cpp
+  profiles/s1002.cpp
+  profiles/rail_60e1.cpp
+  profiles/profile_io.cpp
+  contact_geometry/hertz.cpp
+  contact_geometry/kalker.cpp
+  contact_geometry/wheelset_contact.cpp
+  contact_geometry/conicity.cpp
+  contact_geometry/contact_plots.cpp
 )
 target_include_directories(bogie_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,8 +1,17 @@
 // `bogie table ...`: contact-table tools.
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
+#include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/contact_geometry/conicity.h"
+#include "bogie/contact_geometry/contact_plots.h"
+#include "bogie/contact_geometry/wheelset_contact.h"
+#include "bogie/profiles/profile_io.h"
 #include "bogie/common/paths.h"
 #include "bogie/rsgeo/rsgeo_table.h"
 #include "bogie/rsgeo/table_summary.h"
@@ -14,6 +23,158 @@ namespace {
 struct TableInfoOptions {
     std::string file;
     bool json = false;
+};
+
+/// Wheelset-on-track set-up as command-line options (mm and SI units named in the help).
+struct SetupOptions {
+    std::string wheel = "S1002";
+    std::string wheelRight;  // empty: same as wheel
+    std::string rail = "60E1";
+    double gauge_mm = 1435;
+    double gaugeDepth_mm = 14;
+    double inclination = 40;  // 1:N
+    double flangeBack_mm = 1360;
+    double tape_mm = 70;
+    double r0_m = 0.425;
+    double r0Right_m = 0;  // 0: same as r0
+    double axleLoad_N = kReportAxleMass_kg * kReportGravity_mps2;
+    double E_Pa = 2.1e11;
+    double nu = 0.27;
+    double yMin_mm = -17, yMax_mm = 17, yStep_mm = 0.01;
+    double smoothing_mm = 1.0;
+    double twoPointTol_mm = 0.01;
+    double scanStep_mm = 0.1;
+};
+
+void addSetupOptions(CLI::App* app, SetupOptions& o) {
+    app->add_option("--wheel", o.wheel, "wheel profile: S1002 (built in) or a file (.prw, .txt, RUIC519*)")
+        ->capture_default_str();
+    app->add_option("--wheel-right", o.wheelRight, "right wheel profile if it differs from --wheel");
+    app->add_option("--rail", o.rail, "rail profile: 60E1 (built in, canted by --inclination) or a file "
+                                      "(.prr, .ban, .txt, SUIC519*)")
+        ->capture_default_str();
+    app->add_option("--gauge-mm", o.gauge_mm, "track gauge [mm], between the gauge points")->capture_default_str();
+    app->add_option("--gauge-depth-mm", o.gaugeDepth_mm, "gauge point depth below the top of rail [mm]")
+        ->capture_default_str();
+    app->add_option("--inclination", o.inclination,
+                    "rail inclination 1:N, give N (0: upright rail); applies to 60E1 and upright file rails")
+        ->capture_default_str();
+    app->add_option("--flange-back-mm", o.flangeBack_mm, "wheel back-to-back (flange-back) distance [mm]")
+        ->capture_default_str();
+    app->add_option("--tape-from-flange-back-mm", o.tape_mm,
+                    "flange back to measuring circle on each wheel [mm] (S1002: 70)")
+        ->capture_default_str();
+    app->add_option("--r0-m", o.r0_m, "measuring-circle (nominal rolling) radius [m]")->capture_default_str();
+    app->add_option("--r0-right-m", o.r0Right_m, "right wheel radius [m] if it differs (0: same as --r0-m)");
+    app->add_option("--axle-load-N", o.axleLoad_N, "static axle load [N] (default m_x g = 13578.45 kg * 9.82)")
+        ->capture_default_str();
+    app->add_option("--young-Pa", o.E_Pa, "Young's modulus of wheel and rail [Pa]")->capture_default_str();
+    app->add_option("--poisson", o.nu, "Poisson ratio of wheel and rail [-]")->capture_default_str();
+    app->add_option("--y-min-mm", o.yMin_mm, "first lateral displacement [mm]")->capture_default_str();
+    app->add_option("--y-max-mm", o.yMax_mm, "last lateral displacement [mm]")->capture_default_str();
+    app->add_option("--y-step-mm", o.yStep_mm, "step of the lateral displacement [mm]")->capture_default_str();
+    app->add_option("--smoothing-mm", o.smoothing_mm,
+                    "cut-off wavelength of the smoothing spline for point profiles [mm] (0: interpolate)")
+        ->capture_default_str();
+    app->add_option("--two-point-tol-mm", o.twoPointTol_mm,
+                    "gap below which a second local minimum counts as two-point contact [mm]")
+        ->capture_default_str();
+    app->add_option("--scan-step-mm", o.scanStep_mm, "step of the gap scan on the wheel [mm]")
+        ->capture_default_str();
+}
+
+ProfileOptions profileOptions(const SetupOptions& o) {
+    ProfileOptions p;
+    p.smoothing_m = o.smoothing_mm * 1e-3;
+    p.gaugeDepth_m = o.gaugeDepth_mm * 1e-3;
+    if (o.inclination < 0) throw InputError("--inclination must be >= 0 (1:N, 0 for upright)");
+    p.railInclination = o.inclination == 0 ? 0.0 : 1.0 / o.inclination;
+    return p;
+}
+
+WheelsetOnTrack makeWheelset(const SetupOptions& o) {
+    const ProfileOptions po = profileOptions(o);
+    Profile left = loadProfile(o.wheel, ProfileKind::Wheel, po);
+    Profile right = o.wheelRight.empty() ? left : loadProfile(o.wheelRight, ProfileKind::Wheel, po);
+    Profile rail = loadProfile(o.rail, ProfileKind::Rail, po);
+    TrackSetup s;
+    s.gauge_m = o.gauge_mm * 1e-3;
+    s.gaugeDepth_m = o.gaugeDepth_mm * 1e-3;
+    s.flangeBack_m = o.flangeBack_mm * 1e-3;
+    s.flangeBackToTape_m = o.tape_mm * 1e-3;
+    s.r0Left_m = o.r0_m;
+    s.r0Right_m = o.r0Right_m > 0 ? o.r0Right_m : o.r0_m;
+    s.axleLoad_N = o.axleLoad_N;
+    s.E_Pa = o.E_Pa;
+    s.nu = o.nu;
+    s.twoPointTolerance_m = o.twoPointTol_mm * 1e-3;
+    s.scanStep_m = o.scanStep_mm * 1e-3;
+    return WheelsetOnTrack(std::move(left), std::move(right), std::move(rail), s);
+}
+
+LateralGrid lateralGrid(const SetupOptions& o) {
+    LateralGrid g;
+    g.yMin_m = o.yMin_mm * 1e-3;
+    g.yMax_m = o.yMax_mm * 1e-3;
+    g.step_m = o.yStep_mm * 1e-3;
+    if (!(g.step_m > 0) || !(g.yMax_m > g.yMin_m) || g.count() < 3)
+        throw InputError("lateral grid: need --y-max-mm > --y-min-mm, --y-step-mm > 0 and at least 3 points");
+    return g;
+}
+
+std::string describeSetup(const SetupOptions& o) {
+    std::ostringstream c;
+    c << "bogie table make: wheel " << o.wheel
+      << (o.wheelRight.empty() ? "" : " / right wheel " + o.wheelRight) << ", rail " << o.rail
+      << " inclined 1:" << o.inclination << ", gauge " << o.gauge_mm << " mm at " << o.gaugeDepth_mm
+      << " mm below TOR, flange back " << o.flangeBack_mm << " mm, r0 " << o.r0_m << " m"
+      << (o.r0Right_m > 0 ? " (right " + std::to_string(o.r0Right_m) + " m)" : "") << ", axle load "
+      << o.axleLoad_N << " N, E " << o.E_Pa << " Pa, nu " << o.nu << ".\n"
+      << "N = Q / cos(contact angle to the track plane), Q = axle load / 2; column 13 = y + a_w.";
+    return c.str();
+}
+
+std::vector<ConicityResult> conicities(const DeltaRFunction& dr, const std::vector<double>& amps) {
+    std::vector<ConicityResult> out;
+    for (double a : amps) out.push_back(equivalentConicity(dr, a));
+    return out;
+}
+
+void printConicity(const DeltaRFunction& dr, const std::vector<ConicityResult>& res,
+                   const std::string& csv) {
+    if (dr.negated())
+        printWarning("the delta-r function decreases with y; it was negated (opposite sign convention)");
+    std::ostringstream o;
+    o << "amplitude_mm,conicity_klingel,conicity_harmonic,centre_mm\n";
+    std::printf("%12s %16s %16s %10s\n", "amplitude_mm", "klingel", "harmonic", "centre_mm");
+    for (const auto& r : res) {
+        if (!r.valid) {
+            std::printf("%12.3f %16s %16s %10s\n", r.amplitude_m * 1e3, "out-of-range", "-", "-");
+            continue;
+        }
+        std::printf("%12.3f %16.4f %16.4f %10.3f\n", r.amplitude_m * 1e3, r.klingel, r.harmonic,
+                    r.centre_m * 1e3);
+        char b[160];
+        std::snprintf(b, sizeof b, "%.6g,%.8g,%.8g,%.8g\n", r.amplitude_m * 1e3, r.klingel, r.harmonic,
+                      r.centre_m * 1e3);
+        o << b;
+    }
+    if (!csv.empty()) writeFileAtomically(csv, o.str());
+    const ConicityResult c3 = equivalentConicity(dr, 3e-3);
+    if (c3.valid)
+        std::printf("equivalent conicity at 3 mm: %.4f\n", c3.klingel);
+    else
+        std::printf("equivalent conicity at 3 mm: out of range\n");
+}
+
+struct MakeOptions {
+    SetupOptions setup;
+    std::string out, details, plots;
+};
+
+struct ConicityOptions {
+    SetupOptions setup;
+    std::string table, deltaR, amplitudes = "1:0.5:8", out, plots;
 };
 }  // namespace
 
@@ -38,11 +199,86 @@ void registerTableCommands(CLI::App& app, Context& ctx) {
         };
     });
 
-    registerPlannedCommand(*table, ctx, "make",
-                           "Compute a contact table from wheel and rail profiles",
-                           "contact-geometry issue");
-    registerPlannedCommand(*table, ctx, "conicity", "Equivalent conicity after EN 15302",
-                           "contact-geometry issue");
+    auto mk = std::make_shared<MakeOptions>();
+    CLI::App* make = table->add_subcommand(
+        "make", "Compute an RSGEO contact table from wheel and rail profiles (rigid contact search, "
+                "Hertz, Kalker)");
+    addSetupOptions(make, mk->setup);
+    make->add_option("--out", mk->out, "RSGEO table to write (13 columns)")->required();
+    make->add_option("--details", mk->details, "extended CSV with both wheels, roll, height, two-point contact");
+    make->add_option("--plots", mk->plots, "folder for PNG plots (gnuplot)");
+    make->callback([&ctx, mk]() {
+        ctx.action = [mk]() {
+            const WheelsetOnTrack ws = makeWheelset(mk->setup);
+            const auto positions = ws.solveGrid(lateralGrid(mk->setup));
+            const RsgeoTable t = toRsgeoTable(positions, mk->out);
+            t.write(mk->out, describeSetup(mk->setup));
+            if (!mk->details.empty()) writeContactDetailsCsv(mk->details, positions);
+            std::size_t twoPoint = 0, conformal = 0;
+            for (const auto& p : positions) {
+                twoPoint += p.left.twoPoint ? 1 : 0;
+                conformal += p.left.conformal ? 1 : 0;
+            }
+            const TableSummary s = summarizeTable(RsgeoTable::read(mk->out));
+            std::cout << "wrote " << mk->out << " (" << t.size() << " rows)\n"
+                      << "rows with two-point contact (left wheel): " << twoPoint
+                      << ", conformal: " << conformal << "\n"
+                      << formatSummaryText(s);
+            const DeltaRFunction dr = DeltaRFunction::fromPositions(positions);
+            const auto amps = parseAmplitudeRange("1:0.5:8");
+            const auto res = conicities(dr, amps);
+            if (!mk->plots.empty()) {
+                for (const auto& f : writeContactPlots(mk->plots, positions, &dr, res))
+                    std::cout << "plot: " << f << "\n";
+            }
+            const ConicityResult c3 = equivalentConicity(dr, 3e-3);
+            std::printf("equivalent conicity at 3 mm: %.4f\n", c3.valid ? c3.klingel : NAN);
+            return static_cast<int>(kExitOk);
+        };
+    });
+
+    auto co = std::make_shared<ConicityOptions>();
+    CLI::App* con = table->add_subcommand(
+        "conicity", "Equivalent conicity after EN 15302 (Klingel integration and harmonic "
+                    "linearisation) from a table, from profiles or from a delta-r file");
+    con->add_option("--table", co->table, "RSGEO table (file or shipped name); delta r = r(y) - r(-y)");
+    con->add_option("--delta-r", co->deltaR, "two columns: y [mm], delta r = r_left - r_right [mm]");
+    addSetupOptions(con, co->setup);
+    con->add_option("--amplitudes", co->amplitudes, "amplitudes START:STEP:END [mm]")->capture_default_str();
+    con->add_option("--out", co->out, "CSV of conicity against amplitude");
+    con->add_option("--plots", co->plots, "folder for PNG plots (gnuplot)");
+    con->callback([&ctx, co, con]() {
+        ctx.action = [co, con]() {
+            const bool profiles = con->count("--wheel") + con->count("--rail") +
+                                      con->count("--wheel-right") > 0;
+            const int sources = (co->table.empty() ? 0 : 1) + (co->deltaR.empty() ? 0 : 1) + (profiles ? 1 : 0);
+            if (sources != 1) {
+                std::cerr << "bogie table conicity: give exactly one of --table FILE, --delta-r FILE, "
+                             "or --wheel W --rail R\n";
+                return static_cast<int>(kExitUsage);
+            }
+            const auto amps = parseAmplitudeRange(co->amplitudes);
+            std::vector<ContactPosition> positions;
+            std::optional<DeltaRFunction> dr;
+            if (!co->table.empty()) {
+                const RsgeoTable t = RsgeoTable::read(resolveTablePath(co->table));
+                for (const auto& w : t.warnings()) printWarning(w);
+                dr = DeltaRFunction::fromTable(t);
+            } else if (!co->deltaR.empty()) {
+                dr = DeltaRFunction::read(co->deltaR);
+            } else {
+                const WheelsetOnTrack ws = makeWheelset(co->setup);
+                positions = ws.solveGrid(lateralGrid(co->setup));
+                dr = DeltaRFunction::fromPositions(positions);
+            }
+            const auto res = conicities(*dr, amps);
+            if (!co->plots.empty())
+                for (const auto& f : writeContactPlots(co->plots, positions, &*dr, res))
+                    std::cout << "plot: " << f << "\n";
+            printConicity(*dr, res, co->out);
+            return static_cast<int>(kExitOk);
+        };
+    });
 }
 
 }  // namespace bogie::cli
