@@ -11,7 +11,10 @@ function(bogie_add_test name)
 endfunction()
 
 bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cpp)
-bogie_add_test(test_cli cli/test_cli_table.cpp)
+bogie_add_test(test_profiles profiles/test_profiles.cpp)
+bogie_add_test(test_contact_geometry contact_geometry/test_hertz_kalker.cpp
+  contact_geometry/test_wheelset_contact.cpp contact_geometry/test_conicity.cpp)
+bogie_add_test(test_cli cli/test_cli_table.cpp cli/test_cli_contact.cpp)
 add_dependencies(test_cli bogie)
 
 if(BOGIE_BUILD_BENCHMARKS)

@@ -44,6 +44,7 @@ struct SetupOptions {
     double smoothing_mm = 1.0;
     double twoPointTol_mm = 0.01;
     double scanStep_mm = 0.1;
+    bool noRoll = false;
 };
 
 void addSetupOptions(CLI::App* app, SetupOptions& o) {
@@ -81,6 +82,8 @@ void addSetupOptions(CLI::App* app, SetupOptions& o) {
         ->capture_default_str();
     app->add_option("--scan-step-mm", o.scanStep_mm, "step of the gap scan on the wheel [mm]")
         ->capture_default_str();
+    app->add_flag("--no-roll", o.noRoll,
+                  "neglect the wheelset roll: each wheel's contact found on its own at zero roll");
 }
 
 ProfileOptions profileOptions(const SetupOptions& o) {
@@ -109,6 +112,7 @@ WheelsetOnTrack makeWheelset(const SetupOptions& o) {
     s.nu = o.nu;
     s.twoPointTolerance_m = o.twoPointTol_mm * 1e-3;
     s.scanStep_m = o.scanStep_mm * 1e-3;
+    s.withRoll = !o.noRoll;
     return WheelsetOnTrack(std::move(left), std::move(right), std::move(rail), s);
 }
 
@@ -124,6 +128,7 @@ LateralGrid lateralGrid(const SetupOptions& o) {
 
 std::string describeSetup(const SetupOptions& o) {
     std::ostringstream c;
+    c.precision(10);
     c << "bogie table make: wheel " << o.wheel
       << (o.wheelRight.empty() ? "" : " / right wheel " + o.wheelRight) << ", rail " << o.rail
       << " inclined 1:" << o.inclination << ", gauge " << o.gauge_mm << " mm at " << o.gaugeDepth_mm
@@ -175,6 +180,7 @@ struct MakeOptions {
 struct ConicityOptions {
     SetupOptions setup;
     std::string table, deltaR, amplitudes = "1:0.5:8", out, plots;
+    double extrapolate_mm = 0;
 };
 }  // namespace
 
@@ -245,6 +251,9 @@ void registerTableCommands(CLI::App& app, Context& ctx) {
     con->add_option("--delta-r", co->deltaR, "two columns: y [mm], delta r = r_left - r_right [mm]");
     addSetupOptions(con, co->setup);
     con->add_option("--amplitudes", co->amplitudes, "amplitudes START:STEP:END [mm]")->capture_default_str();
+    con->add_option("--extrapolate-mm", co->extrapolate_mm,
+                    "let turning points lie up to this far beyond the delta-r data, extending it "
+                    "linearly [mm] (default 0: amplitudes that do not fit are out of range)");
     con->add_option("--out", co->out, "CSV of conicity against amplitude");
     con->add_option("--plots", co->plots, "folder for PNG plots (gnuplot)");
     con->callback([&ctx, co, con]() {
@@ -271,6 +280,8 @@ void registerTableCommands(CLI::App& app, Context& ctx) {
                 positions = ws.solveGrid(lateralGrid(co->setup));
                 dr = DeltaRFunction::fromPositions(positions);
             }
+            if (co->extrapolate_mm < 0) throw InputError("--extrapolate-mm must be >= 0");
+            dr->setExtrapolation(co->extrapolate_mm * 1e-3);
             const auto res = conicities(*dr, amps);
             if (!co->plots.empty())
                 for (const auto& f : writeContactPlots(co->plots, positions, &*dr, res))

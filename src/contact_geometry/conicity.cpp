@@ -81,14 +81,23 @@ DeltaRFunction DeltaRFunction::read(const std::string& path) {
 }
 
 double DeltaRFunction::operator()(double y) const {
-    if (y <= m_y.front()) return m_dr.front();
-    if (y >= m_y.back()) return m_dr.back();
+    const std::size_t n = m_y.size();
+    if (y <= m_y.front()) {
+        if (m_margin == 0) return m_dr.front();
+        return m_dr[0] + (m_dr[1] - m_dr[0]) / (m_y[1] - m_y[0]) * (y - m_y[0]);
+    }
+    if (y >= m_y.back()) {
+        if (m_margin == 0) return m_dr.back();
+        return m_dr[n - 1] + (m_dr[n - 1] - m_dr[n - 2]) / (m_y[n - 1] - m_y[n - 2]) * (y - m_y[n - 1]);
+    }
     const auto i = static_cast<std::size_t>(std::upper_bound(m_y.begin(), m_y.end(), y) - m_y.begin()) - 1;
     const double t = (y - m_y[i]) / (m_y[i + 1] - m_y[i]);
     return m_dr[i] + t * (m_dr[i + 1] - m_dr[i]);
 }
 
 double DeltaRFunction::potential(double y) const {
+    if (m_margin > 0 && y < m_y.front()) return m_W.front() - 0.25 * ((*this)(y) + m_dr.front()) * (m_y.front() - y);
+    if (m_margin > 0 && y > m_y.back()) return m_W.back() + 0.25 * ((*this)(y) + m_dr.back()) * (y - m_y.back());
     y = std::clamp(y, m_y.front(), m_y.back());
     std::size_t i = static_cast<std::size_t>(std::upper_bound(m_y.begin(), m_y.end(), y) - m_y.begin());
     i = i == 0 ? 0 : i - 1;

@@ -157,6 +157,17 @@ ContactPosition WheelsetOnTrack::solve(double y, double rollGuess) const {
         if (!r.valid) noContact(1, r);
         return l.gap - r.gap;
     };
+    if (!m_setup.withRoll) {
+        const MinGap l = minGap(0, y, 0.0), r = minGap(1, y, 0.0);
+        if (!l.valid || l.boundary) noContact(0, l);
+        if (!r.valid || r.boundary) noContact(1, r);
+        ContactPosition p;
+        p.y_m = y;
+        p.height_m = -std::min(l.gap, r.gap);
+        p.left = details(0, y, 0.0, -l.gap, l.s);
+        p.right = details(1, y, 0.0, -r.gap, r.s);
+        return p;
+    }
     // bracket the root (f increases with phi: rolling lifts the left wheel)
     double lo = rollGuess - 2e-3, hi = rollGuess + 2e-3;
     double flo = f(lo), fhi = f(hi);

@@ -122,7 +122,7 @@ RawProfile readSimpack(const std::string& path) {
     RawProfile r;
     r.source = path;
     std::map<std::string, double> keys;
-    bool inPoints = false, sawBegin = false;
+    bool inPoints = false, sawBegin = false, inHeader = false;
     int type = -1;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const int ln = static_cast<int>(i + 1);
@@ -131,6 +131,10 @@ RawProfile readSimpack(const std::string& path) {
         if (bang != std::string::npos) t = t.substr(0, bang);
         t = trim(t);
         if (t.empty()) continue;
+        if (t == "header.begin" || t == "header.end") {
+            inHeader = t == "header.begin";
+            continue;
+        }
         if (t == "point.begin") {
             inPoints = sawBegin = true;
             continue;
@@ -152,7 +156,7 @@ RawProfile readSimpack(const std::string& path) {
             char* end = nullptr;
             const double d = std::strtod(v.c_str(), &end);
             if (end != v.c_str()) keys[k] = d;
-            if (k == "type" && end != v.c_str()) type = static_cast<int>(d);
+            if (inHeader && k == "type" && end != v.c_str()) type = static_cast<int>(d);
         }
     }
     if (!sawBegin) throw InputError(path, 0, "SIMPACK profile without a 'point.begin' block");

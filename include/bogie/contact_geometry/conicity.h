@@ -40,9 +40,18 @@ public:
     /// Reads two columns y [mm], Delta r [mm] ('#' comments). @throws InputError (file and line).
     static DeltaRFunction read(const std::string& path);
 
+    /// Allows turning points up to `margin_m` beyond the given points, with Delta r extended
+    /// linearly from the end segments (for reference data tabulated only just past flange contact).
+    DeltaRFunction& setExtrapolation(double margin_m) {
+        m_margin = margin_m;
+        return *this;
+    }
+    double extrapolation_m() const { return m_margin; }
+
     double operator()(double y_m) const;
-    double yMin_m() const { return m_y.front(); }
-    double yMax_m() const { return m_y.back(); }
+    /// Range over which the function (with extrapolation) may be evaluated.
+    double yMin_m() const { return m_y.front() - m_margin; }
+    double yMax_m() const { return m_y.back() + m_margin; }
     const std::vector<double>& y_m() const { return m_y; }
     const std::vector<double>& dr_m() const { return m_dr; }
     bool negated() const { return m_negated; }
@@ -52,6 +61,7 @@ public:
 private:
     std::vector<double> m_y, m_dr, m_W;
     bool m_negated = false;
+    double m_margin = 0;
 };
 
 struct ConicityResult {

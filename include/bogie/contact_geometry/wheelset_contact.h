@@ -64,6 +64,9 @@ struct TrackSetup {
     double scanStep_m = 1e-4;
     double twoPointTolerance_m = 1e-5;
     double twoPointSeparation_m = 1e-3;
+    /// false: neglect the roll angle (phi = 0, each wheel's contact found on its own, as some
+    /// conicity tools do); true (default): roll and height such that both wheels touch.
+    bool withRoll = true;
     /// Floor B >= kConformalFloor * A used for the ellipse of conformal contacts.
     static constexpr double kConformalFloor = 0.05;
 };

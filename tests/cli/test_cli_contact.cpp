@@ -1,0 +1,86 @@
+// End-to-end tests of `bogie table make` and `bogie table conicity`, running the built binary.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support/temp_dir.h"
+
+using ::testing::HasSubstr;
+using bogie::test::runCommand;
+
+namespace {
+const std::string kExe = BOGIE_EXE;
+const std::string kEn = BOGIE_TEST_DIR "/data/en15302/";
+
+std::string lastLine(const std::string& out) {
+    std::string s = out;
+    while (!s.empty() && s.back() == '\n') s.pop_back();
+    return s.substr(s.find_last_of('\n') + 1);
+}
+}  // namespace
+
+// A short grid keeps the test fast; `table info` reads the result.
+TEST(CliContact, MakeThenInfo) {
+    bogie::test::TempDir dir;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " table make --y-min-mm -8 --y-max-mm 8 --y-step-mm 0.1 --out " +
+                             dir.file("t.dat") + " --details " + dir.file("d.csv") + " --plots " +
+                             dir.file("plots"),
+                         out),
+              0)
+        << out;
+    EXPECT_THAT(out, HasSubstr("rows: 161"));
+    EXPECT_THAT(lastLine(out), HasSubstr("equivalent conicity at 3 mm: "));
+    for (const char* png : {"delta_r.png", "contact_angle.png", "contact_positions.png", "conicity.png"})
+        EXPECT_TRUE(std::filesystem::file_size(dir.file("plots") + "/" + png) > 1000) << png;
+    ASSERT_EQ(runCommand(kExe + " table info " + dir.file("t.dat"), out), 0) << out;
+    EXPECT_THAT(out, HasSubstr("flange contact from y = 6.20 mm"));
+    EXPECT_EQ(out.find("warning:"), std::string::npos);  // column 13 is filled in
+    EXPECT_EQ(bogie::test::readLines(dir.file("d.csv")).size(), 162u);
+}
+
+TEST(CliContact, ConicityFromShippedTableAndDeltaR) {
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " table conicity --table s1002-60e1", out), 0) << out;
+    EXPECT_EQ(lastLine(out), "equivalent conicity at 3 mm: 0.1770");
+    bogie::test::TempDir dir;
+    bogie::test::writeLines(dir.file("dr.txt"), {"-10 -2", "0 0", "10 2"});  // a cone of 0.1
+    ASSERT_EQ(runCommand(kExe + " table conicity --delta-r " + dir.file("dr.txt") +
+                             " --amplitudes 1:1:4 --out " + dir.file("c.csv"),
+                         out),
+              0)
+        << out;
+    EXPECT_EQ(lastLine(out), "equivalent conicity at 3 mm: 0.1000");
+    EXPECT_EQ(bogie::test::readLines(dir.file("c.csv")).size(), 5u);
+}
+
+TEST(CliContact, ConicityFromProfiles) {
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " table conicity --wheel " + kEn + "RUIC519A.dat --rail " + kEn +
+                             "SUIC519A.dat --gauge-mm 1435.16 --r0-m 0.46 --y-min-mm -8 "
+                             "--y-max-mm 8 --y-step-mm 0.05 --amplitudes 3:1:3",
+                         out),
+              0)
+        << out;
+    // E1 reference at 3 mm: 0.188 +- 0.05
+    const std::string l = lastLine(out);
+    ASSERT_THAT(l, HasSubstr("equivalent conicity at 3 mm: "));
+    EXPECT_NEAR(std::stod(l.substr(l.find(": ") + 2)), 0.188, 0.05);
+}
+
+TEST(CliContact, Errors) {
+    bogie::test::TempDir dir;
+    std::string out;
+    EXPECT_EQ(runCommand(kExe + " table make --wheel " + dir.file("nothere.prw") + " --out " + dir.file("t.dat"), out), 1);
+    EXPECT_THAT(out, HasSubstr("nothere.prw"));
+    EXPECT_EQ(runCommand(kExe + " table make --gauge-mm 1700 --out " + dir.file("t.dat"), out), 1);
+    EXPECT_THAT(out, HasSubstr("no wheel/rail contact"));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("t.dat")));
+    EXPECT_EQ(runCommand(kExe + " table make --rail " + dir.file("rail.xyz") + " --out " + dir.file("t.dat"), out), 1);
+    EXPECT_THAT(out, HasSubstr("unknown profile format"));
+    EXPECT_EQ(runCommand(kExe + " table conicity", out), 2);  // no source
+    EXPECT_THAT(out, HasSubstr("exactly one of"));
+    EXPECT_EQ(runCommand(kExe + " table conicity --table s1002-60e1 --amplitudes 1:x:3", out), 1);
+    EXPECT_EQ(runCommand(kExe + " table make", out), 2);  // --out is required
+}
