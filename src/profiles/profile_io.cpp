@@ -171,8 +171,11 @@ RawProfile readSimpack(const std::string& path) {
     const double my = key("mirror.y", 0) != 0 ? -1.0 : 1.0, mz = key("mirror.z", 0) != 0 ? -1.0 : 1.0;
     const double sy = key("shift.y", 0), sz = key("shift.z", 0);
     if (!(f > 0)) throw InputError(path, 0, "units.len.f must be positive");
+    if (key("rotate", 0) != 0)
+        throw InputError(path, 0, "SIMPACK 'rotate' processing is not supported; give the points unrotated");
+    // SIMPACK's processing order: 2 shift, 3 rotate, 5 mirror (6 inversion only reorders)
     for (std::size_t i = 0; i < r.points.y_m.size(); ++i) {
-        const double y = my * r.points.y_m[i] + sy, z = mz * r.points.z_m[i] + sz;  // SIMPACK frame
+        const double y = my * (r.points.y_m[i] + sy), z = mz * (r.points.z_m[i] + sz);  // SIMPACK frame
         r.points.y_m[i] = y / f;
         r.points.z_m[i] = -z / f;  // z down -> up
     }

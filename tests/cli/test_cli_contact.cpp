@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <tuple>
+#include <vector>
 
 #include "support/temp_dir.h"
 
@@ -79,6 +81,28 @@ TEST(CliContact, Errors) {
     EXPECT_FALSE(std::filesystem::exists(dir.file("t.dat")));
     EXPECT_EQ(runCommand(kExe + " table make --rail " + dir.file("rail.xyz") + " --out " + dir.file("t.dat"), out), 1);
     EXPECT_THAT(out, HasSubstr("unknown profile format"));
+    // malformed profile files: exit 1 and the file:line in the message
+    const std::vector<std::string> header = {"# profile: wheel", "# lateral: mm, positive towards field",
+                                             "# vertical: mm, positive up"};
+    auto wheelFile = [&](const std::string& name, const std::vector<std::string>& pts) {
+        auto lines = header;
+        lines.insert(lines.end(), pts.begin(), pts.end());
+        bogie::test::writeLines(dir.file(name), lines);
+        return dir.file(name);
+    };
+    std::vector<std::string> pts;
+    for (int i = -60; i <= 60; i += 5) pts.push_back(std::to_string(i) + " " + std::to_string(i / 40.0));
+    auto nan = pts;
+    nan[3] = "-45 nan";
+    auto mono = pts;
+    mono[4] = "-70 0";
+    const std::vector<std::string> few(pts.begin(), pts.begin() + 5);
+    for (const auto& [name, data, what] :
+         {std::tuple{"nan.txt", nan, ":7: non-finite"}, std::tuple{"mono.txt", mono, ":8: lateral"},
+          std::tuple{"few.txt", few, "at least 10"}}) {
+        EXPECT_EQ(runCommand(kExe + " table make --wheel " + wheelFile(name, data) + " --out " + dir.file("t.dat"), out), 1) << name;
+        EXPECT_THAT(out, HasSubstr(what)) << name;
+    }
     EXPECT_EQ(runCommand(kExe + " table conicity", out), 2);  // no source
     EXPECT_THAT(out, HasSubstr("exactly one of"));
     EXPECT_EQ(runCommand(kExe + " table conicity --table s1002-60e1 --amplitudes 1:x:3", out), 1);

@@ -13,7 +13,8 @@
 ///   set-up's inclination; default yes, i.e. given as laid in the track).
 ///   Wheel z is measured from the measuring circle (z = -F), so the rolling radius is r0 - z.
 /// - SIMPACK `.prw` (wheel) / `.prr` (rail): the points between `point.begin` and `point.end`,
-///   processed by the header's `shift.y/z`, `mirror.y/z` and `units.len.f`; SIMPACK profile
+///   processed by the header's `shift.y/z`, then `mirror.y/z`, and `units.len.f` (a non-zero
+///   `rotate` is rejected); SIMPACK profile
 ///   coordinates are then y towards the field side, z down (checked on the Manchester benchmark
 ///   files, whose S1002 matches the standard's formula to 1e-6 mm). `.prr` rails are taken as laid.
 /// - MiniProf `.ban` (rail): `key=value` header up to `ColumnDef=X,Y`, then X, Y in mm; MiniProf's
