@@ -102,7 +102,11 @@ void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
         sub->add_option("DIR", *dir, "result folder")->required();
         sub->callback([&ctx, dir]() {
             ctx.action = [dir]() {
-                for (const auto& f : plotResultFolder(*dir)) std::cout << "figure: " << f << "\n";
+                std::vector<std::string> notes;
+                for (const auto& f : plotResultFolder(*dir, &notes)) {
+                    std::cout << "figure: " << f << "\n";
+                }
+                for (const auto& n : notes) std::cout << n << "\n";
                 return static_cast<int>(kExitOk);
             };
         });

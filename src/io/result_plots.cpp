@@ -1,6 +1,7 @@
 #include "bogie/io/result_plots.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -81,7 +82,7 @@ std::pair<double, double> writeSpectrum(const std::string& dir) {
     return {s1.dominant_Hz, s2.dominant_Hz};
 }
 
-std::vector<std::string> plotResultFolder(const std::string& dir) {
+std::vector<std::string> plotResultFolder(const std::string& dir, std::vector<std::string>* notes) {
     std::vector<std::string> out;
     auto has = [&](const char* f) { return fileExists(dir + "/" + f); };
     auto png = [&](const char* f) {
@@ -114,6 +115,14 @@ std::vector<std::string> plotResultFolder(const std::string& dir) {
             std::ostringstream title;
             title << "Power spectrum, second half of the run (dominant: q1 " << dom.first
                   << " Hz, q2 " << dom.second << " Hz)";
+            if (notes) {
+                char b[160];
+                std::snprintf(b, sizeof b,
+                              "dominant frequency (FFT of the second half of the run): q1 %.3f "
+                              "Hz, q2 %.3f Hz",
+                              dom.first, dom.second);
+                notes->push_back(b);
+            }
             linePlot(png("spectrum.png"), title.str(), "frequency [Hz]", "PSD (normalised)",
                      {{sp, "1:2", "lateral q1 [m^2/Hz]"}, {sp, "1:3", "yaw q2 [rad^2/Hz]"}},
                      "set logscale y\nset xrange [0:20]");

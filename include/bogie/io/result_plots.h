@@ -17,9 +17,11 @@
 
 namespace bogie {
 
-/// Makes every figure the folder's files allow; returns the PNG paths written.
+/// Makes every figure the folder's files allow; returns the PNG paths written. Findings worth
+/// printing (the dominant frequencies of the spectrum) are appended to `notes` if given.
 /// @throws InputError if the folder holds no recognised file or gnuplot is missing.
-std::vector<std::string> plotResultFolder(const std::string& dir);
+std::vector<std::string> plotResultFolder(const std::string& dir,
+                                          std::vector<std::string>* notes = nullptr);
 
 /// Writes DIR/spectrum.csv from DIR/states.csv (second half of the run) and returns the dominant
 /// frequencies of q1 and q2 [Hz].
