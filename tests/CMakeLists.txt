@@ -14,6 +14,8 @@ bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cp
 bogie_add_test(test_scenario scenario/test_scenario.cpp)
 bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
+bogie_add_test(test_sweep stability/test_sweep.cpp)
+add_dependencies(test_sweep bogie)
 bogie_add_test(test_profiles profiles/test_profiles.cpp)
 bogie_add_test(test_contact_geometry contact_geometry/test_hertz_kalker.cpp
   contact_geometry/test_wheelset_contact.cpp contact_geometry/test_conicity.cpp)

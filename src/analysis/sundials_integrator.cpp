@@ -24,8 +24,15 @@ struct CallbackData {
     BogieModel* model = nullptr;
     std::optional<DerailmentError> derailment;
     std::string otherError;
+    std::string solverMessage;   ///< last message of the SUNDIALS error handler
     long rhsCount = 0;
 };
+
+// SUNDIALS prints its errors to stderr by default; keep the last one for our own message instead.
+void errorHandler(int, const char* module, const char* function, char* msg, void* user) {
+    auto* d = static_cast<CallbackData*>(user);
+    d->solverMessage = std::string(module) + "/" + function + ": " + msg;
+}
 
 int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
     auto* d = static_cast<CallbackData*>(user);
@@ -106,6 +113,7 @@ public:
             flag |= CVodeSetMaxNumSteps(m_mem, m_settings.maxSteps);
             if (m_settings.maxStep_s > 0) flag |= CVodeSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= CVodeSetMaxErrTestFails(m_mem, 20);
+            flag |= CVodeSetErrHandlerFn(m_mem, errorHandler, &m_data);
         } else {
             m_mem = ARKStepCreate(nullptr, rhsCallback, t0, m_y, m_ctx);
             flag |= ARKStepSetUserData(m_mem, &m_data);
@@ -118,6 +126,7 @@ public:
             flag |= ARKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
             if (m_settings.maxStep_s > 0) flag |= ARKStepSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= ARKStepSetMaxErrTestFails(m_mem, 20);
+            flag |= ARKStepSetErrHandlerFn(m_mem, errorHandler, &m_data);
         }
         if (!m_mem || flag != 0) throw SolverError("cannot set up the SUNDIALS solver " + name());
     }
@@ -137,6 +146,7 @@ public:
                                       : ARKStepGetReturnFlagName(flag))
               << "); " << describeState(y)
               << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
+              << (m_data.solverMessage.empty() ? "" : "; " + m_data.solverMessage)
               << ". Likely cause: the state ran away (derailment in progress, wheel lift) or the "
                  "tolerances are too tight; try solver.rtol 1e-6 or solver.name bdf";
             throw SolverError(m.str());

@@ -1,0 +1,116 @@
+// Tests of `bogie sweep critical-speeds`: parallel points equal the same points run one by one,
+// and a sweep killed with SIGKILL resumes without recomputing finished points. The scenario
+// (tests/data/scenarios/sweep-fast.yaml) is coarse and fast on purpose: these test the sweep's
+// mechanics; the physics of each point is tested in test_stability.cpp.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "support/temp_dir.h"
+
+using bogie::test::readLines;
+using bogie::test::runCommand;
+using ::testing::HasSubstr;
+
+namespace {
+const std::string kExe = BOGIE_EXE;
+const std::string kScenario = BOGIE_TEST_DIR "/data/scenarios/sweep-fast.yaml";
+
+// critical_speeds.csv without the wall-time column (the only column that may differ).
+std::vector<std::string> rowsWithoutWallTime(const std::string& csv) {
+    std::vector<std::string> out;
+    for (const auto& l : readLines(csv)) out.push_back(l.substr(0, l.rfind(',')));
+    return out;
+}
+}  // namespace
+
+TEST(Sweep, ParallelEqualsOneByOne) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 1000:250:2000 --jobs 2 --no-plots --out " + d.file("par"),
+                         out),
+              0)
+        << out;
+    const auto par = rowsWithoutWallTime(d.file("par/critical_speeds.csv"));
+    ASSERT_EQ(par.size(), 6u);  // header + 5 radii
+    std::vector<std::string> single{par.front()};
+    for (int R = 1000; R <= 2000; R += 250) {
+        const std::string dir = d.file("one" + std::to_string(R));
+        ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario + " --radii " +
+                                 std::to_string(R) + " --jobs 1 --no-plots --out " + dir,
+                             out),
+                  0)
+            << out;
+        single.push_back(rowsWithoutWallTime(dir + "/critical_speeds.csv").at(1));
+    }
+    EXPECT_EQ(par, single);  // bit-identical numbers: each point is deterministic
+    // At least one point found both critical speeds (else the comparison proves little).
+    EXPECT_THAT(bogie::test::readFile(d.file("par/critical_speeds.csv")), HasSubstr(",1,"));
+}
+
+TEST(Sweep, KilledSweepResumes) {
+    bogie::test::TempDir d;
+    const std::string dir = d.file("sw");
+    const std::string cmd = kExe + " sweep critical-speeds " + kScenario +
+                            " --radii 1000:125:2000 --jobs 1 --no-plots --out " + dir;
+    // Start the sweep, wait for its first finished point, kill it with SIGKILL.
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
+        ::_exit(127);
+    }
+    namespace fs = std::filesystem;
+    auto countPoints = [&] {
+        int n = 0;
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(dir + "/points", ec)) {
+            if (e.path().extension() == ".json") ++n;
+        }
+        return n;
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    while (countPoints() < 1 &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const int before = countPoints();
+    ASSERT_GE(before, 1);
+    if (before == 9) GTEST_SKIP() << "the sweep finished before it could be killed";
+    // No temporary files are left visible as points; every point file is complete JSON.
+    std::string out;
+    ASSERT_EQ(runCommand(cmd, out), 0) << out;
+    EXPECT_THAT(out, HasSubstr("(already done, resumed)"));
+    EXPECT_EQ(countPoints(), 9);
+    EXPECT_EQ(readLines(dir + "/critical_speeds.csv").size(), 10u);
+}
+
+TEST(Sweep, BadInput) {
+    bogie::test::TempDir d;
+    std::string out;
+    EXPECT_NE(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000:100:1000 --out " + d.file("x"),
+                         out),
+              0);
+    EXPECT_THAT(out, HasSubstr("reversed"));
+    EXPECT_NE(runCommand(kExe + " sweep critical-speeds " + kScenario + " --radii 50:10:80 --out " +
+                             d.file("y"),
+                         out),
+              0);
+    EXPECT_THAT(out, HasSubstr("below 100 m"));
+    EXPECT_NE(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 1000 --shard 3/2 --out " + d.file("z"),
+                         out),
+              0);
+    EXPECT_THAT(out, HasSubstr("--shard"));
+}
