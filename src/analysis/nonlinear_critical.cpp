@@ -72,7 +72,7 @@ NonlinearCriticalResult findNonlinearCriticalSpeed(BogieModel& model, TimeIntegr
     TrajectoryRecorder rec;
     const SimulationResult sr =
         runSimulation(model, integrator, 0.0, y0, s.settle_s, s.outputStep_s, &rec);
-    if (sr.derailed) {
+    if (sr.derailed || sr.solverFailed) {
         r.deceleration = sr;
         return r;
     }

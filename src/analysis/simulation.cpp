@@ -37,6 +37,9 @@ SimulationResult runSimulation(BogieModel& model, TimeIntegrator& integrator, do
                 progress(static_cast<double>(k) / static_cast<double>(n), t);
             }
         }
+    } catch (const SolverError& e) {
+        r.solverFailed = true;
+        r.solverMessage = e.what();
     } catch (const DerailmentError& e) {
         r.derailed = true;
         r.derailmentMessage = e.what();

@@ -81,6 +81,7 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s,
                                                  s.outputStep_s, nullptr);
         if (r.derailed) throw SolverError("the settling run derailed: " + r.derailmentMessage);
+        if (r.solverFailed) throw SolverError("the settling run failed: " + r.solverMessage);
         p.settle_s = r.tEnd_s;
         m.model->setProgram(constantProgram(s));
         p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
@@ -313,6 +314,7 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
                                " s); start above the linear critical speed "
                                "(analysis.start_speed_mps or --start-speed)";
         if (nl.deceleration.derailed) rep.nonlinearMessage = nl.deceleration.derailmentMessage;
+        if (nl.deceleration.solverFailed) rep.nonlinearMessage = nl.deceleration.solverMessage;
         return rep;
     }
     if (!nl.found) {
@@ -320,6 +322,7 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
                                fmt("%.2f", ns.minSpeed_mps) +
                                " m/s; lower analysis.min_speed_mps";
         if (nl.deceleration.derailed) rep.nonlinearMessage = nl.deceleration.derailmentMessage;
+        if (nl.deceleration.solverFailed) rep.nonlinearMessage = nl.deceleration.solverMessage;
         return rep;
     }
     rep.nonlinearFound = true;

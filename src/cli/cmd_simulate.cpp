@@ -127,6 +127,11 @@ int runSimulate(const SimulateOptions& o) {
     std::cout << b;
     summary.print(std::cout);
     std::cout << "results in " << o.out << "/ (states.csv, contact.csv, final_state.csv, run.json)\n";
+    if (r.solverFailed) {
+        std::cerr << "error: " << r.solverMessage << " (outputs up to t = " << r.tEnd_s
+                  << " s are written)\n";
+        return kExitSolverFailure;
+    }
     if (r.derailed) {
         std::cerr << "error: " << r.derailmentMessage << " (at t = " << r.derailmentTime_s
                   << " s; outputs up to t = " << r.tEnd_s << " s are written)\n";

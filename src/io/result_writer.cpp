@@ -98,6 +98,8 @@ void ResultWriter::finish(const SimulationResult& result, const nlohmann::json& 
     j["jacobian_evaluations"] = result.stats.jacobianEvaluations;
     j["error_test_failures"] = result.stats.errorTestFailures;
     j["derailed"] = result.derailed;
+    j["solver_failed"] = result.solverFailed;
+    if (result.solverFailed) j["solver_message"] = result.solverMessage;
     if (result.derailed) {
         j["derailment"] = {{"time_s", result.derailmentTime_s},
                            {"wheelset", result.derailedWheelset},

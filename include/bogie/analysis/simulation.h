@@ -34,13 +34,15 @@ struct SimulationResult {
     double wallTime_s = 0;
     long outputs = 0;
     bool stoppedByObserver = false;
+    bool solverFailed = false;     ///< the integrator failed; outputs up to tEnd_s are valid
+    std::string solverMessage;
 };
 
 /// Progress callback: fraction done in [0, 1].
 using ProgressCallback = std::function<void(double fraction, double t_s)>;
 
-/// Runs from (t0, y0) to tEnd with output step dt.
-/// @throws SolverError on solver failure (the observer has received every completed output).
+/// Runs from (t0, y0) to tEnd with output step dt. A derailment or a solver failure ends the run
+/// early with `derailed` or `solverFailed` set (the observer has received every completed output).
 SimulationResult runSimulation(BogieModel& model, TimeIntegrator& integrator, double t0_s,
                                const StateVector& y0, double tEnd_s, double dtOut_s,
                                SimulationObserver* observer,

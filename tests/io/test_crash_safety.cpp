@@ -1,0 +1,87 @@
+// Crash-safe outputs: a simulation killed with SIGKILL at random moments (10 tries) leaves every
+// CSV valid up to its last complete row (never half a row), and run.json / final_state.csv either
+// absent or complete (they are written atomically).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "support/temp_dir.h"
+
+namespace {
+
+// Every line has the header's number of comma-separated fields, each a number; the file ends
+// with a newline.
+void checkCsv(const std::string& path) {
+    const std::string text = bogie::test::readFile(path);
+    ASSERT_FALSE(text.empty()) << path;
+    ASSERT_EQ(text.back(), '\n') << path << " ends in the middle of a row";
+    std::istringstream in(text);
+    std::string header, line;
+    std::getline(in, header);
+    const auto fields = [](const std::string& l) {
+        return static_cast<std::size_t>(std::count(l.begin(), l.end(), ',')) + 1;
+    };
+    const std::size_t n = fields(header);
+    int row = 1;
+    while (std::getline(in, line)) {
+        ++row;
+        ASSERT_EQ(fields(line), n) << path << " row " << row;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) {
+            char* end = nullptr;
+            std::strtod(cell.c_str(), &end);
+            ASSERT_EQ(*end, '\0') << path << " row " << row << " cell '" << cell << "'";
+        }
+    }
+}
+
+}  // namespace
+
+TEST(CrashSafety, SigkillAtRandomTimes) {
+    bogie::test::TempDir d;
+    std::mt19937 rng(20261212);
+    std::uniform_int_distribution<int> delayMs(20, 900);
+    int killedWhileRunning = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        const std::string out = d.file("run" + std::to_string(trial));
+        const std::string cmd = std::string(BOGIE_EXE) + " simulate " BOGIE_TEST_DATA_DIR
+                                "/../examples/scenarios/straight.yaml --quiet --set end_time_s=4 "
+                                "--out " + out + " >/dev/null 2>&1";
+        const pid_t pid = ::fork();
+        ASSERT_GE(pid, 0);
+        if (pid == 0) {
+            ::execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), nullptr);
+            ::_exit(127);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(rng)));
+        if (::kill(pid, SIGKILL) == 0) ++killedWhileRunning;
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        namespace fs = std::filesystem;
+        for (const char* f : {"states.csv", "contact.csv", "final_state.csv"}) {
+            if (fs::exists(out + "/" + f)) checkCsv(out + "/" + f);
+        }
+        if (fs::exists(out + "/run.json")) {
+            EXPECT_NO_THROW(nlohmann::json::parse(bogie::test::readFile(out + "/run.json")));
+        }
+        // No temporary file may stand in for a result: only whole files are ever renamed in.
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(out, ec)) {
+            const std::string name = e.path().filename().string();
+            EXPECT_TRUE(name.find(".tmp-") != std::string::npos || name == "states.csv" ||
+                        name == "contact.csv" || name == "final_state.csv" || name == "run.json")
+                << name;
+        }
+    }
+    EXPECT_GE(killedWhileRunning, 5);  // most trials must really interrupt the run
+}
