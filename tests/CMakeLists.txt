@@ -17,6 +17,8 @@ bogie_add_test(test_stability stability/test_stability.cpp)
 bogie_add_test(test_sweep stability/test_sweep.cpp)
 add_dependencies(test_sweep bogie)
 bogie_add_test(test_io io/test_crash_safety.cpp)
+bogie_add_test(test_bad_inputs bad_inputs/test_bad_inputs.cpp)
+add_dependencies(test_bad_inputs bogie)
 add_dependencies(test_io bogie)
 bogie_add_test(test_profiles profiles/test_profiles.cpp)
 bogie_add_test(test_contact_geometry contact_geometry/test_hertz_kalker.cpp

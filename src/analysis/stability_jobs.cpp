@@ -290,8 +290,27 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         p.speedRate_mps2 = ns.rate_mps2;
         writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
     }
-    const NonlinearCriticalResult nl = findNonlinearCriticalSpeed(
-        *m.model, *m.integrator, y0, ns, writer.get(), progress);
+    NonlinearCriticalResult nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns,
+                                                            writer.get(), progress);
+    // Without a given start speed, a start 10 m/s above the linear critical speed may derail in a
+    // curve: retry closer to it (3 m/s, then 1 m/s above).
+    if (!s.analysis.startSpeed_mps && rep.linearFound) {
+        for (double above : {3.0, 1.0}) {
+            if (!nl.deceleration.derailed || nl.huntingAtStart) break;
+            rep.lines.push_back("note: derailed on the attractor at " +
+                                fmt("%.2f", ns.start.speed_mps) + " m/s; starting " +
+                                fmt("%.0f", above) + " m/s above the linear critical speed");
+            ns.start.speed_mps = rep.linearSpeed_mps + above;
+            if (writer) {
+                OperatingProgram p;
+                p.start = ns.start;
+                p.speedRate_mps2 = ns.rate_mps2;
+                writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
+            }
+            nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(),
+                                            progress);
+        }
+    }
     if (writer) writer->m_csv.flush();
     if (!dir.empty()) {
         CsvWriter env(dir + "/envelope.csv", {"t_s", "speed_mps", "amplitude_m"});
@@ -306,6 +325,22 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
                              {"window_s", ns.detector.window_s},
                              {"start_amplitude_m", nl.startAmplitude_m},
                              {"found", nl.found}};
+    if (!nl.huntingAtStart && rep.linearFound && !nl.deceleration.derailed &&
+        !nl.deceleration.solverFailed && ns.start.speed_mps > rep.linearSpeed_mps) {
+        // Above the linear critical speed the centre is unstable, yet the oscillation stays below
+        // the threshold: a weak attractor growing out of the equilibrium, i.e. a supercritical Hopf
+        // bifurcation; hunting starts at the linear critical speed itself.
+        rep.nonlinearFound = true;
+        rep.nonlinearSpeed_mps = rep.linearSpeed_mps;
+        rep.bifurcation = "supercritical";
+        rep.json["bifurcation"] = rep.bifurcation;
+        rep.json["nonlinear"]["speed_mps"] = rep.linearSpeed_mps;
+        rep.lines.push_back(
+            "bifurcation: supercritical Hopf (above the linear critical speed the oscillation stays "
+            "weak: q1 amplitude " + fmt("%.4f", nl.startAmplitude_m * 1e3) + " mm at " +
+            fmt("%.2f", ns.start.speed_mps) + " m/s); nonlinear = linear critical speed");
+        return rep;
+    }
     if (!nl.huntingAtStart) {
         rep.nonlinearMessage = "the bogie does not hunt at the start speed " +
                                fmt("%.2f", ns.start.speed_mps) + " m/s (q1 amplitude " +
@@ -338,6 +373,13 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
     if (rep.linearFound) {
         rep.bifurcation =
             nl.speed_mps < rep.linearSpeed_mps - 1.0 ? "subcritical" : "supercritical";
+        if (rep.bifurcation == "supercritical") {
+            // No hysteresis: the attractor shrinks to the equilibrium at the linear critical speed,
+            // which is then the nonlinear one too (the measured collapse is kept in the JSON).
+            rep.json["nonlinear"]["measured_collapse_speed_mps"] = nl.speed_mps;
+            rep.nonlinearSpeed_mps = rep.linearSpeed_mps;
+            rep.json["nonlinear"]["speed_mps"] = rep.linearSpeed_mps;
+        }
         rep.json["bifurcation"] = rep.bifurcation;
         rep.lines.push_back(
             "bifurcation: " + rep.bifurcation +

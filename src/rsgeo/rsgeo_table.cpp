@@ -201,18 +201,25 @@ void RsgeoTable::validateAndPrepare(const std::vector<int>& lineNumbers) {
                                  "); rows must be sorted by increasing y");
         }
     }
-    m_step = (m_rows.back().y_m - m_rows.front().y_m) / static_cast<double>(n - 1);
+    // The median step is the reference, so that a single missing or doubled row is named by its
+    // own line (a mean step would be pulled away by it).
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < n; ++i) steps.push_back(m_rows[i].y_m - m_rows[i - 1].y_m);
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
     for (std::size_t i = 1; i < n; ++i) {
-        const double dy = m_rows[i].y_m - m_rows[i - 1].y_m;
-        if (std::abs(dy - m_step) > kGridRelTolerance * m_step) {
+        const double dy = steps[i - 1];
+        if (std::abs(dy - median) > kGridRelTolerance * median) {
             throw InputError(path, lineNumbers[i],
-                             "grid step " + fmt(dy) + " m differs from the mean step " +
-                                 fmt(m_step) + " m by more than " +
+                             "grid step " + fmt(dy) + " m differs from the table's step " +
+                                 fmt(median) + " m by more than " +
                                  fmt(kGridRelTolerance * 100) +
                                  " %; the table must be on a uniform grid of y (a row missing "
                                  "or doubled?)");
         }
     }
+    m_step = (m_rows.back().y_m - m_rows.front().y_m) / static_cast<double>(n - 1);
     const bool col13Zero = std::all_of(m_rows.begin(), m_rows.end(),
                                        [](const RsgeoRow& r) { return r.aR_m == 0.0; });
     if (col13Zero) {

@@ -20,9 +20,13 @@ constexpr double kMinRadius_m = 100.0;
 
 struct Ctx {
     std::string path;
+    std::set<std::string> overridden;   ///< dotted keys set by --set (no file line)
     int line(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
     [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
                            const std::string& msg) const {
+        if (overridden.count(key)) {
+            throw InputError(path, 0, "key '" + key + "': " + msg + " (from --set " + key + "=...)");
+        }
         const int l = line(n);
         throw InputError(path, l, "key '" + key + "': " + msg + (l == 0 ? " (from --set)" : ""));
     }
@@ -56,7 +60,7 @@ struct Ctx {
     }
 };
 
-void applyOverride(YAML::Node& root, const std::string& assignment) {
+std::string applyOverride(YAML::Node& root, const std::string& assignment) {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) {
         throw InputError("--set '" + assignment + "': expected KEY=VALUE with a dotted key, e.g. " +
@@ -89,6 +93,7 @@ void applyOverride(YAML::Node& root, const std::string& assignment) {
         chain.push_back(child);
     }
     chain.back()[parts.back()] = parsed;
+    return key;
 }
 
 }  // namespace
@@ -105,7 +110,7 @@ OperatingProgram Scenario::program() const {
 }
 
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-    Ctx c{path};
+    Ctx c{path, {}};
     YAML::Node root;
     {
         std::ifstream probe(path);
@@ -121,7 +126,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) throw InputError(path, 1, "a scenario must be a YAML mapping of keys");
-    for (const auto& o : overrides) applyOverride(root, o);
+    for (const auto& o : overrides) c.overridden.insert(applyOverride(root, o));
 
     c.onlyKeys(root, "",
                {"name", "description", "model", "parameters", "table", "track", "speed_mps",

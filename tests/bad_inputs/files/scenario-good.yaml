@@ -1,0 +1,2 @@
+speed_mps: 40
+end_time_s: 0.01

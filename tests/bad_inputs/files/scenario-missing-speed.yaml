@@ -1,0 +1,1 @@
+end_time_s: 1

@@ -1,0 +1,2 @@
+speed_mps: fast
+end_time_s: 1

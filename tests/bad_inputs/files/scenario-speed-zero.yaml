@@ -1,0 +1,2 @@
+speed_mps: 0
+end_time_s: 1
