@@ -6,14 +6,14 @@
 // bifurcation, no hysteresis). The example finds the linear critical speed at R = 1900 m from the
 // eigenvalues, then runs at 36.5 m/s and at 0.5 m/s above our own critical speed, and prints the
 // lateral amplitudes; it writes OUT/v36.5 and OUT/above (CSV and PNG).
-//   supercritical [END_TIME_S=20] [OUT_DIR=out/example-supercritical] [reference|simbody]
+//   supercritical [END_TIME_S=60] [OUT_DIR=out/example-supercritical] [reference|simbody]
 #include "bogie/analysis/signal.h"
 #include "bogie/analysis/stability_jobs.h"
 #include "example_support.h"
 
 int main(int argc, char** argv) {
     return example::guarded([&] {
-        const auto a = example::parseArgs(argc, argv, 20.0, "out/example-supercritical");
+        const auto a = example::parseArgs(argc, argv, 60.0, "out/example-supercritical");
         const bogie::Scenario base = example::scenario(36.5, 1900, 2, 10.0);
         bogie::ModelSetup m = bogie::buildModel(base, a.model);
         std::vector<double> speeds;

@@ -29,13 +29,20 @@ int main(int argc, char** argv) {
                 for (double R = 500; R <= 3000; R += 250) {
                     const bogie::Scenario s = example::scenario(v, R, se, a.endTime_s);
                     bogie::ModelSetup m = bogie::buildModel(s, a.model);
-                    const bogie::EquilibriumPoint p = bogie::settleAndSolve(m, s, seed, haveSeed);
-                    seed = p.equilibrium.y;
-                    haveSeed = true;
-                    out.addRow(bogie::equilibriumRow(s, m.parameters, p));
-                    if (static_cast<int>(R) % 1000 == 0) {
-                        std::printf("  %.0f: %.3f / %+.3f", R, seed[bogie::st::q1] * 1e3,
-                                    seed[bogie::st::q2] * 1e3);
+                    try {
+                        const bogie::EquilibriumPoint p =
+                            bogie::settleAndSolve(m, s, seed, haveSeed);
+                        seed = p.equilibrium.y;
+                        haveSeed = true;
+                        out.addRow(bogie::equilibriumRow(s, m.parameters, p));
+                        if (static_cast<int>(R) % 1000 == 0) {
+                            std::printf("  %.0f: %.3f / %+.3f", R, seed[bogie::st::q1] * 1e3,
+                                        seed[bogie::st::q2] * 1e3);
+                        }
+                    } catch (const bogie::SolverError&) {
+                        // Above the critical speed the bogie hunts: no steady state to solve
+                        // for (the report stops its 50 m/s curves at R = 1200 m for this reason).
+                        std::printf("  %.0f: hunting", R);
                     }
                 }
                 out.flush();
