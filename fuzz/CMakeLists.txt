@@ -1,0 +1,13 @@
+# libFuzzer targets for every parser (BOGIE_FUZZ=ON, clang only). See scripts/fuzz.sh.
+function(bogie_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} bogie_core)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endfunction()
+bogie_add_fuzzer(fuzz_rsgeo)
+bogie_add_fuzzer(fuzz_scenario)
+bogie_add_fuzzer(fuzz_parameters)
+bogie_add_fuzzer(fuzz_state_file)
+bogie_add_fuzzer(fuzz_profile)
