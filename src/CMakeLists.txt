@@ -19,6 +19,7 @@ add_library(bogie_core
   analysis/spectrum.cpp
   analysis/stability_jobs.cpp
   analysis/sweep.cpp
+  analysis/compare.cpp
   io/gnuplot.cpp
   io/result_plots.cpp
   io/csv_writer.cpp
@@ -49,6 +50,7 @@ add_executable(bogie
   cli/cmd_simulate.cpp
   cli/cmd_stability.cpp
   cli/cmd_sweep_plot.cpp
+  cli/cmd_compare.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(bogie_core PUBLIC Threads::Threads)

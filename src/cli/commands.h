@@ -19,10 +19,7 @@ void registerTableCommands(CLI::App& app, Context& ctx);
 void registerSimulateCommand(CLI::App& app, Context& ctx);
 void registerStabilityCommands(CLI::App& app, Context& ctx);
 void registerSweepAndPlotCommands(CLI::App& app, Context& ctx);
-/// Registers a subcommand that exists in the interface but is not built yet: it says so and exits
-/// with kExitUsage.
-void registerPlannedCommand(CLI::App& app, Context& ctx, const std::string& name,
-                            const std::string& description, const std::string& issue);
+void registerCompareCommand(CLI::App& app, Context& ctx);
 
 /// Prints the library's warnings to stderr, prefixed "warning: ".
 void printWarning(const std::string& text);

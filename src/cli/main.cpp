@@ -11,19 +11,6 @@ namespace bogie::cli {
 
 void printWarning(const std::string& text) { std::cerr << "warning: " << text << "\n"; }
 
-void registerPlannedCommand(CLI::App& app, Context& ctx, const std::string& name,
-                            const std::string& description, const std::string& issue) {
-    CLI::App* sub = app.add_subcommand(name, description + " [not built yet]");
-    sub->allow_extras();
-    sub->callback([&ctx, name, issue]() {
-        ctx.action = [name, issue]() {
-            std::cerr << "bogie " << name << ": not built yet in bogie " << BOGIE_VERSION << " ("
-                      << issue << ")\n";
-            return static_cast<int>(kExitUsage);
-        };
-    });
-}
-
 }  // namespace bogie::cli
 
 int main(int argc, char** argv) {
@@ -37,9 +24,7 @@ int main(int argc, char** argv) {
     cli::registerTableCommands(app, ctx);
     cli::registerSimulateCommand(app, ctx);
     cli::registerStabilityCommands(app, ctx);
-    cli::registerPlannedCommand(app, ctx, "compare",
-                                "Multibody model against the hand-derived equations",
-                                "comparison issue");
+    cli::registerCompareCommand(app, ctx);
     cli::registerSweepAndPlotCommands(app, ctx);
     try {
         app.parse(argc, argv);

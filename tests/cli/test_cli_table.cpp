@@ -79,7 +79,7 @@ TEST(CliSkeleton, HelpVersionAndPlannedCommands) {
     }
     ASSERT_EQ(runCommand(kExe + " --version", out), 0);
     EXPECT_THAT(out, HasSubstr("bogie 0."));
-    EXPECT_NE(runCommand(kExe + " compare x", out), 0);
-    EXPECT_THAT(out, HasSubstr("not built yet"));
+    EXPECT_EQ(runCommand(kExe + " compare", out), 2);  // usage error: SCENARIO and --out missing
+    EXPECT_THAT(out, HasSubstr("required"));
     EXPECT_NE(runCommand(kExe + " no-such-command", out), 0);
 }

@@ -1,0 +1,256 @@
+#include "bogie/analysis/compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bogie/analysis/eigen_analysis.h"
+#include "bogie/analysis/model_factory.h"
+#include "bogie/analysis/simulation.h"
+#include "bogie/analysis/stability_jobs.h"
+#include "bogie/common/atomic_file.h"
+#include "bogie/common/errors.h"
+#include "bogie/io/csv_writer.h"
+#include "bogie/io/gnuplot.h"
+#include "bogie/io/result_writer.h"
+
+namespace bogie {
+
+namespace {
+
+const char* kModels[2] = {"reference", "simbody"};
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+std::string unitOf(int i) {
+    const std::string& n = stateName(i);
+    if (n.rfind("beta", 0) == 0) return "rad/s";
+    const bool rate = n.find("_dot") != std::string::npos;
+    const int k = std::stoi(n.substr(1));
+    const bool length = k == 1 || k == 3 || k == 5 || k == 9 || k == 10 || k == 13;
+    return std::string(length ? "m" : "rad") + (rate ? "/s" : "");
+}
+
+class Tee : public SimulationObserver {
+public:
+    Tee(SimulationObserver& a, SimulationObserver& b) : m_a(a), m_b(b) {}
+    void onOutput(double t, const StateVector& y, const ContactOutput& c,
+                  const std::vector<std::pair<std::string, double>>& e) override {
+        m_a.onOutput(t, y, c, e);
+        m_b.onOutput(t, y, c, e);
+    }
+
+private:
+    SimulationObserver& m_a;
+    SimulationObserver& m_b;
+};
+
+}  // namespace
+
+ComparisonResult compareModels(const CompareSettings& cs) {
+    ComparisonResult res;
+    const Scenario s = loadScenario(cs.scenarioPath, cs.overrides);
+    std::filesystem::create_directories(cs.outDir);
+    std::ostringstream md;
+    md << "# Multibody model against the report's equations\n\n"
+       << "Scenario `" << s.source << "`: " << describePoint(s) << ", parameters `" << s.parameters
+       << "`, table `" << s.table << "`.\n"
+       << "Modelling differences: [docs/multibody-model.md](../../docs/multibody-model.md) "
+          "(in the repository).\n\n";
+
+    // 1. Time series.
+    if (cs.simulate) {
+        TrajectoryRecorder rec[2];
+        double wall[2] = {0, 0};
+        for (int k = 0; k < 2; ++k) {
+            ModelSetup m = buildModel(s, kModels[k]);
+            const StateVector y0 = initialState(s);
+            ResultWriter writer(cs.outDir + "/" + kModels[k], m.extraColumns);
+            Tee tee(writer, rec[k]);
+            const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s,
+                                                     s.outputStep_s, &tee);
+            writer.finish(r, nlohmann::json{{"model", kModels[k]}, {"scenario", s.source}});
+            wall[k] = r.wallTime_s;
+            if (r.derailed) res.lines.push_back(std::string(kModels[k]) + ": " + r.derailmentMessage);
+        }
+        const std::size_t n = std::min(rec[0].t.size(), rec[1].t.size());
+        CsvWriter diff(cs.outDir + "/differences.csv",
+                       {"state", "max_abs_difference", "rms_difference", "reference_half_range"});
+        md << "## Time series\n\nSimulated " << s.endTime_s << " s: reference " << fmt("%.2f", wall[0])
+           << " s wall, multibody " << fmt("%.2f", wall[1]) << " s wall.\n\n"
+           << "| state | unit | max abs difference | RMS difference | reference half range |\n"
+           << "|---|---|---|---|---|\n";
+        std::ofstream names(cs.outDir + "/differences_states.txt");
+        for (int i : outputOrder()) {
+            StateDifference d;
+            d.state = stateName(i);
+            d.unit = unitOf(i);
+            double sum = 0, lo = 1e300, hi = -1e300;
+            for (std::size_t j = 0; j < n; ++j) {
+                const double e = rec[1].y[j][i] - rec[0].y[j][i];
+                d.maxAbs = std::max(d.maxAbs, std::abs(e));
+                sum += e * e;
+                lo = std::min(lo, rec[0].y[j][i]);
+                hi = std::max(hi, rec[0].y[j][i]);
+            }
+            d.rms = n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+            d.refAmplitude = n ? 0.5 * (hi - lo) : 0.0;
+            res.differences.push_back(d);
+            diff.addRow({static_cast<double>(i), d.maxAbs, d.rms, d.refAmplitude});
+            names << i << " " << d.state << "\n";
+            md << "| " << d.state << " | " << d.unit << " | " << fmt("%.4g", d.maxAbs) << " | "
+               << fmt("%.4g", d.rms) << " | " << fmt("%.4g", d.refAmplitude) << " |\n";
+        }
+        md << "\n(`differences.csv` has the same with the state's listing index in column 1.)\n\n";
+        if (cs.plots && gnuplotAvailable()) {
+            const struct {
+                const char* col;
+                const char* title;
+                const char* unit;
+                double scale;
+            } figs[] = {{"q1", "front wheelset lateral q1", "mm", 1e3},
+                        {"q2", "front wheelset yaw q2", "mrad", 1e3},
+                        {"q3", "rear wheelset lateral q3", "mm", 1e3},
+                        {"q5", "frame lateral q5", "mm", 1e3},
+                        {"q6", "frame yaw q6", "mrad", 1e3},
+                        {"q8", "car body roll q8", "mrad", 1e3}};
+            for (const auto& f : figs) {
+                const int col = [&] {
+                    const auto cols = stateColumns();
+                    for (std::size_t c = 0; c < cols.size(); ++c) {
+                        if (cols[c] == f.col) return static_cast<int>(c) + 1;
+                    }
+                    return 2;
+                }();
+                const std::string u = "1:($" + std::to_string(col) + "*" + fmt("%g", f.scale) + ")";
+                const std::string png = cs.outDir + "/overlay_" + f.col + ".png";
+                linePlot(png, std::string("Both models: ") + f.title, "time t [s]",
+                         std::string(f.title) + " [" + f.unit + "]",
+                         {{cs.outDir + "/reference/states.csv", u, "reference (report's equations)"},
+                          {cs.outDir + "/simbody/states.csv", u, "multibody (Simbody)"}});
+                md << "![" << f.title << "](overlay_" << f.col << ".png)\n";
+            }
+            md << "\n";
+        }
+    }
+
+    // 2. Equilibria and modes.
+    EquilibriumPoint eq[2];
+    std::vector<Mode> modes[2];
+    for (int k = 0; k < 2; ++k) {
+        ModelSetup m = buildModel(s, kModels[k]);
+        eq[k] = settleAndSolve(m, s, StateVector::Zero(), true);
+        modes[k] = computeModes(finiteDifferenceJacobian(*m.model, 0.0, eq[k].equilibrium.y),
+                                HuntingBand{s.analysis.bandMin_Hz, s.analysis.bandMax_Hz});
+    }
+    {
+        CsvWriter e(cs.outDir + "/equilibria.csv",
+                    {"model", "q1_m", "q2_rad", "q3_m", "q4_rad", "q5_m", "q6_rad", "q7_rad",
+                     "q8_rad", "q9_m", "q10_m", "q13_m"});
+        md << "## Equilibria\n\n| | q1 [mm] | q2 [mrad] | q3 [mm] | q4 [mrad] | q5 [mm] | q6 [mrad] | "
+              "q7 [mrad] | q8 [mrad] |\n|---|---|---|---|---|---|---|---|---|\n";
+        for (int k = 0; k < 2; ++k) {
+            const StateVector& y = eq[k].equilibrium.y;
+            e.addRow({static_cast<double>(k), y[st::q1], y[st::q2], y[st::q3], y[st::q4], y[st::q5],
+                      y[st::q6], y[st::q7], y[st::q8], y[st::q9], y[st::q10], y[st::q13]});
+            md << "| " << kModels[k];
+            for (int i : {st::q1, st::q2, st::q3, st::q4, st::q5, st::q6, st::q7, st::q8}) {
+                md << " | " << fmt("%.4f", y[i] * 1e3);
+            }
+            md << " |\n";
+        }
+        md << "\n(model 0 = reference, 1 = simbody in `equilibria.csv`.)\n\n";
+    }
+    {
+        // The least-damped reference modes below 20 Hz (one of each conjugate pair), matched.
+        CsvWriter mc(cs.outDir + "/modes.csv",
+                     {"re_reference", "im_reference", "re_simbody", "im_simbody",
+                      "relative_distance", "frequency_reference_Hz"});
+        md << "## Least-damped modes at the equilibrium\n\n"
+           << "| reference eigenvalue [1/s] | multibody eigenvalue [1/s] | |Δλ|/|λ| | frequency "
+              "[Hz] | dominant (reference) |\n|---|---|---|---|---|\n";
+        int shown = 0;
+        for (const Mode& r : modes[0]) {
+            if (r.lambda.imag() < 0 || r.frequency_Hz > s.analysis.bandMax_Hz) continue;
+            if (shown >= 10) break;
+            const Mode* best = nullptr;
+            for (const Mode& mb : modes[1]) {
+                if (mb.lambda.imag() < 0) continue;
+                if (!best || std::abs(mb.lambda - r.lambda) < std::abs(best->lambda - r.lambda)) {
+                    best = &mb;
+                }
+            }
+            if (!best) continue;
+            ModeMatch mm;
+            mm.reRef = r.lambda.real();
+            mm.imRef = r.lambda.imag();
+            mm.reMb = best->lambda.real();
+            mm.imMb = best->lambda.imag();
+            mm.relativeDistance = std::abs(best->lambda - r.lambda) / std::abs(r.lambda);
+            mm.dominant = stateName(r.dominantState);
+            res.modes.push_back(mm);
+            mc.addRow({mm.reRef, mm.imRef, mm.reMb, mm.imMb, mm.relativeDistance, r.frequency_Hz});
+            md << "| " << fmt("%.4f", mm.reRef) << " " << (mm.imRef >= 0 ? "+" : "-")
+               << fmt("%.4f", std::abs(mm.imRef)) << "i | " << fmt("%.4f", mm.reMb) << " "
+               << (mm.imMb >= 0 ? "+" : "-") << fmt("%.4f", std::abs(mm.imMb)) << "i | "
+               << fmt("%.2f %%", 100 * mm.relativeDistance) << " | " << fmt("%.3f", r.frequency_Hz)
+               << " | " << mm.dominant << (r.huntingCandidate ? " (hunting band)" : "") << " |\n";
+            ++shown;
+        }
+        md << "\n";
+        const auto hr = leastDampedHunting(modes[0]);
+        const auto hm = leastDampedHunting(modes[1]);
+        if (hr && hm) {
+            const double rel = std::abs(hm->lambda - hr->lambda) / std::abs(hr->lambda);
+            res.lines.push_back("least-damped hunting eigenvalue: reference " +
+                                fmt("%.4f", hr->lambda.real()) + " +- " +
+                                fmt("%.4f", std::abs(hr->lambda.imag())) + "i, multibody " +
+                                fmt("%.4f", hm->lambda.real()) + " +- " +
+                                fmt("%.4f", std::abs(hm->lambda.imag())) + "i (" +
+                                fmt("%.2f", 100 * rel) + " % apart)");
+        }
+    }
+
+    // 3. Linear critical speeds.
+    if (cs.criticalSpeeds) {
+        const auto speeds = parseRange(s.analysis.speeds, "analysis.speeds_mps");
+        CsvWriter c(cs.outDir + "/critical_speeds.csv",
+                    {"model", "linear_critical_speed_mps", "frequency_Hz"});
+        md << "## Linear critical speed\n\n| model | linear critical speed [m/s] | frequency [Hz] "
+              "|\n|---|---|---|\n";
+        for (int k = 0; k < 2; ++k) {
+            ModelSetup m = buildModel(s, kModels[k]);
+            const LinearCriticalReport lin = linearCriticalSpeed(m, s, speeds);
+            double& v = k == 0 ? res.linearRef_mps : res.linearMb_mps;
+            double& f = k == 0 ? res.linearRefFreq_Hz : res.linearMbFreq_Hz;
+            bool& found = k == 0 ? res.linearRefFound : res.linearMbFound;
+            found = lin.result.found;
+            v = lin.result.speed_mps;
+            f = lin.result.frequency_Hz;
+            c.addRow({static_cast<double>(k), found ? v : std::nan(""), found ? f : std::nan("")});
+            md << "| " << kModels[k] << " | " << (found ? fmt("%.2f", v) : "not found") << " | "
+               << (found ? fmt("%.3f", f) : "") << " |\n";
+        }
+        if (res.linearRefFound && res.linearMbFound) {
+            res.lines.push_back("linear critical speed: reference " + fmt("%.2f", res.linearRef_mps) +
+                                " m/s, multibody " + fmt("%.2f", res.linearMb_mps) +
+                                " m/s (difference " +
+                                fmt("%+.2f", res.linearMb_mps - res.linearRef_mps) + " m/s)");
+        }
+        md << "\nWhere the two differ, docs/multibody-model.md names the terms and their measured "
+              "effect (e.g. the contact roll moment r (F_y + N_y) that the report's wheelset roll "
+              "equations leave out).\n";
+    }
+    writeFileAtomically(cs.outDir + "/report.md", md.str());
+    res.lines.push_back("report: " + cs.outDir + "/report.md");
+    return res;
+}
+
+}  // namespace bogie
