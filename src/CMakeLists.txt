@@ -25,10 +25,21 @@ target_link_libraries(bogie_core
     SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 
+# bogie_multibody: the Simbody model (the only library that includes Simbody; see
+# ../shared notes: -UNDEBUG via bogie_simbody).
+add_library(bogie_multibody
+  models/multibody/model_file.cpp
+  models/multibody/multibody_model.cpp
+  models/multibody/simbody_integrator.cpp
+)
+target_link_libraries(bogie_multibody
+  PUBLIC bogie_core
+  PRIVATE bogie_simbody urdfdom::urdfdom_model bogie_warnings)
+
 add_executable(bogie
   cli/main.cpp
   cli/cmd_table.cpp
   cli/cmd_simulate.cpp
 )
-target_link_libraries(bogie PRIVATE bogie_core bogie_warnings CLI11::CLI11)
+target_link_libraries(bogie PRIVATE bogie_multibody bogie_core bogie_warnings CLI11::CLI11)
 set_target_properties(bogie PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,7 +4,20 @@
 #include "bogie/common/paths.h"
 #include "bogie/models/reference_model.h"
 
+#include <map>
+
 namespace bogie {
+
+namespace {
+std::map<std::string, ModelBuilder>& builders() {
+    static std::map<std::string, ModelBuilder> b;
+    return b;
+}
+}  // namespace
+
+void registerModelBuilder(const std::string& name, ModelBuilder builder) {
+    builders()[name] = std::move(builder);
+}
 
 ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
     ModelSetup m;
@@ -20,9 +33,13 @@ ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
         m.integrator = makeSundialsIntegrator(*m.model, s.solver);
         return m;
     }
+    if (auto it = builders().find(model); it != builders().end()) {
+        it->second(s, m);
+        return m;
+    }
     if (model == "simbody") {
-        throw InputError("model 'simbody': the multibody model is not built yet (Simbody-model "
-                         "issue); use --model reference");
+        throw InputError("model 'simbody': this program was built without the multibody model "
+                         "(call registerMultibodyModel() from bogie_multibody)");
     }
     throw InputError("unknown model '" + model + "' (known: reference, simbody)");
 }

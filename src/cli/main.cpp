@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "bogie/common/errors.h"
+#include "bogie/models/multibody_model.h"
 #include "bogie/version.h"
 #include "commands.h"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
         "and superelevated track.\nSI units throughout. See README.md."};
     app.set_version_flag("--version", std::string("bogie ") + BOGIE_VERSION);
     app.require_subcommand(1);
+    registerMultibodyModel();
     cli::Context ctx;
     cli::registerTableCommands(app, ctx);
     cli::registerSimulateCommand(app, ctx);

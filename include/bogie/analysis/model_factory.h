@@ -3,6 +3,7 @@
 /// Builds the model and its integrator named by a scenario (`model: reference | simbody`), with the
 /// parameter set and the contact table it names.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,5 +28,11 @@ struct ModelSetup {
 /// @param modelOverride non-empty: use this model instead of the scenario's.
 /// @throws InputError for unknown names or bad files.
 ModelSetup buildModel(const Scenario& scenario, const std::string& modelOverride = "");
+
+/// A model builder fills setup.model, setup.integrator (and extraColumns, warnings) for a scenario;
+/// parameters, table and tablePath are already set. Models outside bogie_core (the Simbody model in
+/// bogie_multibody, which bogie_core must not depend on) hook in here: registerMultibodyModel().
+using ModelBuilder = std::function<void(const Scenario&, ModelSetup&)>;
+void registerModelBuilder(const std::string& name, ModelBuilder builder);
 
 }  // namespace bogie

@@ -1,0 +1,649 @@
+// The multibody model: Simbody system from a model file, track frames with prescribed motion,
+// suspension and wheel/rail Force::Custom elements, and the map onto the report's 30 states.
+// Modelling choices and every difference from the report's equations: docs/multibody-model.md.
+
+#include "bogie/models/multibody_model.h"
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+#include "bogie/wheel_rail/contact_law.h"
+#include "model_file.h"
+#include "multibody_impl.h"
+
+namespace bogie {
+
+namespace mb {
+
+using namespace SimTK;  // inside our own namespace only (Eigen operator clash at global scope)
+
+TrackKinematics trackKinematics(const OperatingProgram& p, double t) {
+    TrackKinematics k;
+    const OperatingPoint op = p.at(t);
+    k.V = op.speed_mps;
+    k.Vdot = p.speedRate_mps2;
+    k.kappa = op.curvature_per_m;
+    if (p.start.curvature_per_m != 0 && p.radiusRate_m_per_s != 0) {
+        const double R = 1.0 / k.kappa;
+        const double Rd = p.radiusRate_m_per_s;
+        k.kappaDot = -Rd / (R * R);
+        k.kappaDDot = 2 * Rd * Rd / (R * R * R);
+    }
+    k.phi = op.superelevation_rad;
+    k.phiDot = p.superelevationRate_rad_per_s;
+    return k;
+}
+
+namespace {
+
+// Level bogie-centre track frame: Planar (q = heading, x, y in ground), velocity prescribed:
+// it moves at V along its own x and turns at -V kappa (positive curvature: right-hand curve).
+class PathMotion : public Motion::Custom::Implementation {
+public:
+    PathMotion(const Shared* sh, MobilizedBody mobod) : m_sh(sh), m_mobod(mobod) {}
+    Motion::Level getLevel(const State&) const override { return Motion::Velocity; }
+    void calcPrescribedVelocity(const State& s, int nu, Real* u) const override {
+        assert(nu == 3);
+        const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
+        const Real th = m_mobod.getOneQ(s, 0);
+        u[0] = -k.V * k.kappa;
+        u[1] = k.V * std::cos(th);
+        u[2] = k.V * std::sin(th);
+    }
+    void calcPrescribedVelocityDot(const State& s, int nu, Real* udot) const override {
+        assert(nu == 3);
+        const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
+        const Real th = m_mobod.getOneQ(s, 0);
+        const Real thd = -k.V * k.kappa;
+        udot[0] = -(k.Vdot * k.kappa + k.V * k.kappaDot);
+        udot[1] = k.Vdot * std::cos(th) - k.V * std::sin(th) * thd;
+        udot[2] = k.Vdot * std::sin(th) + k.V * std::cos(th) * thd;
+    }
+
+private:
+    const Shared* m_sh;
+    MobilizedBody m_mobod;
+};
+
+// Pose of a local track frame x ahead on the arc, relative to the level centre frame.
+Vec3 localOffset(double x, double kappa) {
+    const double a = x * kappa;
+    if (std::abs(a) < 1e-4) {
+        return Vec3(-a, x * (1 - a * a / 6), -0.5 * x * a * (1 - a * a / 12));
+    }
+    return Vec3(-a, std::sin(a) / kappa, (std::cos(a) - 1) / kappa);
+}
+
+// Local track frame offset on the arc: Planar (q = rotation, x, y), position prescribed.
+class OffsetMotion : public Motion::Custom::Implementation {
+public:
+    OffsetMotion(const Shared* sh, double x) : m_sh(sh), m_x(x) {}
+    Motion::Level getLevel(const State&) const override { return Motion::Position; }
+    void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
+        assert(nq == 3);
+        const Vec3 v = at(s.getTime());
+        for (int i = 0; i < 3; ++i) q[i] = v[i];
+    }
+    void calcPrescribedPositionDot(const State& s, int nq, Real* qd) const override {
+        assert(nq == 3);
+        const Vec3 v = derivative(s.getTime(), 1);
+        for (int i = 0; i < 3; ++i) qd[i] = v[i];
+    }
+    void calcPrescribedPositionDotDot(const State& s, int nq, Real* qdd) const override {
+        assert(nq == 3);
+        const Vec3 v = derivative(s.getTime(), 2);
+        for (int i = 0; i < 3; ++i) qdd[i] = v[i];
+    }
+
+private:
+    Vec3 at(double t) const {
+        return localOffset(m_x, trackKinematics(m_sh->program, t).kappa);
+    }
+    // Only a radius ramp moves the offset; its rate is tiny (x^2 kappa_dot / 2), central
+    // differences in time are exact enough (h = 1e-3 s, the pose is smooth in t).
+    Vec3 derivative(double t, int order) const {
+        if (m_sh->program.radiusRate_m_per_s == 0) return Vec3(0);
+        const double h = 1e-3;
+        if (order == 1) return (at(t + h) - at(t - h)) / (2 * h);
+        return (at(t + h) - 2 * at(t) + at(t - h)) / (h * h);
+    }
+    const Shared* m_sh;
+    double m_x;
+};
+
+// Superelevation: Pin about the track x axis, position prescribed phi(t).
+class RollMotion : public Motion::Custom::Implementation {
+public:
+    explicit RollMotion(const Shared* sh) : m_sh(sh) {}
+    Motion::Level getLevel(const State&) const override { return Motion::Position; }
+    void calcPrescribedPosition(const State& s, int, Real* q) const override {
+        q[0] = trackKinematics(m_sh->program, s.getTime()).phi;
+    }
+    void calcPrescribedPositionDot(const State& s, int, Real* qd) const override {
+        qd[0] = trackKinematics(m_sh->program, s.getTime()).phiDot;
+    }
+    void calcPrescribedPositionDotDot(const State&, int, Real* qdd) const override { qdd[0] = 0; }
+
+private:
+    const Shared* m_sh;
+};
+
+Vec3 toVec3(const mbfile::Vec3d& v) { return Vec3(v[0], v[1], v[2]); }
+
+// Linear spring-dampers (translational, axes of body1, with preload), torsion spring-dampers
+// and carried loads. Forces act on the two bodies at the same spatial point (body2's attachment
+// point), which makes the element exactly conservative (see docs/multibody-model.md).
+class SuspensionForce : public Force::Custom::Implementation {
+public:
+    SuspensionForce(const Shared* sh, std::vector<SpringEl> springs,
+                    std::vector<TorsionEl> torsions, std::vector<LoadEl> loads)
+        : m_sh(sh), m_springs(std::move(springs)), m_torsions(std::move(torsions)),
+          m_loads(std::move(loads)) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                   Vector&) const override {
+        const bool loads = m_sh->options.staticLoads;
+        const bool damp = m_sh->options.damping;
+        for (const SpringEl& e : m_springs) {
+            const Vec3 p2 = e.b2.findStationLocationInGround(s, e.point2);
+            const Vec3 p1 = e.b1.findStationLocationInGround(s, e.point1);
+            const Rotation& R1 = e.b1.getBodyRotation(s);
+            const Vec3 d = ~R1 * (p2 - p1);
+            const Vec3 s1 = e.b1.findStationAtGroundPoint(s, p2);
+            const Vec3 vrel = e.b2.findStationVelocityInGround(s, e.point2) -
+                              e.b1.findStationVelocityInGround(s, s1);
+            const Vec3 dd = ~R1 * vrel;
+            Vec3 f;
+            for (int i = 0; i < 3; ++i)
+                f[i] = -e.k[i] * d[i] - (damp ? e.c[i] * dd[i] : 0.0) + (loads ? e.f0[i] : 0.0);
+            const Vec3 F = R1 * f;
+            e.b2.applyForceToBodyPoint(s, e.point2, F, bodyForces);
+            e.b1.applyForceToBodyPoint(s, s1, -F, bodyForces);
+        }
+        for (const TorsionEl& e : m_torsions) {
+            const Rotation& R1 = e.b1.getBodyRotation(s);
+            const Vec3 axisG = R1 * e.axis;
+            const double th = angle(s, e);
+            const double thd = dot(e.b2.getBodyAngularVelocity(s) - e.b1.getBodyAngularVelocity(s),
+                                   axisG);
+            const double tau = -e.k * th - (damp ? e.c * thd : 0.0);
+            e.b2.applyBodyTorque(s, tau * axisG, bodyForces);
+            e.b1.applyBodyTorque(s, -tau * axisG, bodyForces);
+        }
+        if (loads) {
+            for (const LoadEl& e : m_loads) {
+                e.body.applyForceToBodyPoint(s, e.point, loadForce(s, e), bodyForces);
+            }
+        }
+    }
+
+    Real calcPotentialEnergy(const State& s) const override {
+        const bool loads = m_sh->options.staticLoads;
+        Real pe = 0;
+        for (const SpringEl& e : m_springs) {
+            const Vec3 d = ~e.b1.getBodyRotation(s) *
+                           (e.b2.findStationLocationInGround(s, e.point2) -
+                            e.b1.findStationLocationInGround(s, e.point1));
+            for (int i = 0; i < 3; ++i) pe += 0.5 * e.k[i] * d[i] * d[i] - (loads ? e.f0[i] * d[i] : 0.0);
+        }
+        for (const TorsionEl& e : m_torsions) {
+            const double th = angle(s, e);
+            pe += 0.5 * e.k * th * th;
+        }
+        if (loads) {  // constant loads only (straight track): potential -F . p
+            for (const LoadEl& e : m_loads)
+                pe -= dot(loadForce(s, e), e.body.findStationLocationInGround(s, e.point));
+        }
+        return pe;
+    }
+
+private:
+    static double angle(const State& s, const TorsionEl& e) {
+        const Rotation Rrel = ~e.b1.getBodyRotation(s) * e.b2.getBodyRotation(s);
+        const Vec4 aa = Rrel.convertRotationToAngleAxis();
+        return aa[0] * dot(Vec3(aa[1], aa[2], aa[3]), e.axis);
+    }
+    Vec3 loadForce(const State& s, const LoadEl& e) const {
+        Vec3 F(0, 0, -e.mass * m_sh->g);
+        if (e.centrifugal) {
+            const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
+            F += e.mass * k.V * k.V * k.kappa * (e.level.getBodyRotation(s) * Vec3(0, 1, 0));
+        }
+        return F;
+    }
+    const Shared* m_sh;
+    std::vector<SpringEl> m_springs;
+    std::vector<TorsionEl> m_torsions;
+    std::vector<LoadEl> m_loads;
+};
+
+// Wheel/rail contact: table lookup from the wheelset pose in its local track frame, additional
+// penetration, Hertz normal force, creepages from the slip velocity, SHE, forces at the contact
+// points. The last evaluation's contact quantities are kept for output.
+class WheelRailForce : public Force::Custom::Implementation {
+public:
+    WheelRailForce(Shared* sh, std::vector<ContactEl> contacts)
+        : m_sh(sh), m_contacts(std::move(contacts)) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                   Vector&) const override {
+        const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
+        const RsgeoTable& table = *m_sh->table;
+        const double limit = table.wheelsetLimit_m();
+        for (const ContactEl& c : m_contacts) {
+            const Transform& X_GT = c.track.getBodyTransform(s);
+            const Transform X_TA = ~X_GT * c.axleBox.getBodyTransform(s);
+            const double yLat = X_TA.p()[1];
+            // Outside the table: evaluate at the edge; the integrator reports the derailment
+            // after the step (a trial stage may overshoot).
+            const double yEval = std::max(-limit * (1 - 1e-9), std::min(limit * (1 - 1e-9), yLat));
+            for (int side = 0; side < 2; ++side) {
+                const double sg = side == 0 ? 1.0 : -1.0;
+                const RsgeoRow g = table.lookup(side == 0 ? WheelSide::Left : WheelSide::Right,
+                                                yEval, m_sh->options.interpolation);
+                const double sd = std::sin(g.delta_rad), cd = std::cos(g.delta_rad);
+                const Vec3 pA(0, sg * g.aw_m, -g.r_m);
+                const Vec3 p_TP = X_TA * pA;
+                const Rotation& R_TA = X_TA.R();
+                const Vec3 n = R_TA * Vec3(0, -sg * sd, cd);
+                const Vec3 cx = R_TA * Vec3(1, 0, 0);
+                const Vec3 cy = R_TA * Vec3(0, cd, sg * sd);
+                const Vec3 rail(p_TP[0], sg * g.aR_m, c.r0 - g.r_m);
+                const double dq = dot(rail - p_TP, n);
+                const NormalContact nc = updateNormalContact(g, dq);
+                // Slip: velocity of the wheel's material point at the contact point relative to
+                // the rail (fixed in ground), in the local track frame.
+                const Vec3 pG = X_GT * p_TP;
+                const Vec3 stW = c.wheelset.findStationAtGroundPoint(s, pG);
+                const Vec3 v = ~X_GT.R() * c.wheelset.findStationVelocityInGround(s, stW);
+                const Vec3 w = ~X_GT.R() * c.wheelset.getBodyAngularVelocity(s);
+                double xi_x = 0, xi_y = 0, xi_s = 0;
+                if (k.V > 1e-9) {
+                    xi_x = dot(v, cx) / k.V;
+                    xi_y = dot(v, cy) / k.V;
+                    xi_s = dot(w, n) / k.V;
+                }
+                CreepForce cf;
+                if (m_sh->options.contactForces && k.V > 1e-9)
+                    cf = sheCreepForce(xi_x, xi_y, xi_s, g.C11, g.C22, g.C23, nc, m_sh->params.G_Pa,
+                                       m_sh->params.mu);
+                const double N = m_sh->options.contactForces ? nc.N_N : 0.0;
+                const Vec3 Fc = cf.Fx_N * cx + cf.Fy_N * cy;
+                const Vec3 F_T = Fc + N * n;
+                c.wheelset.applyForceToBodyPoint(s, stW, X_GT.R() * F_T, bodyForces);
+                WheelContactOutput& o = m_sh->lastContacts[c.index][side];
+                o.Fx_N = Fc[0];
+                o.Fy_N = Fc[1];
+                o.Fz_N = Fc[2];
+                o.Ny_N = N * n[1];
+                o.Nz_N = N * n[2];
+                o.N_N = N;
+                o.xi_x = xi_x;
+                o.xi_y = xi_y;
+                o.xi_s_per_m = xi_s;
+                o.saturation = cf.saturation;
+                o.delta_rad = g.delta_rad;
+                o.r_m = g.r_m;
+                o.aw_m = g.aw_m;
+                o.a_m = nc.a_m;
+                o.b_m = nc.b_m;
+                o.dq_m = dq;
+            }
+        }
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    Shared* m_sh;
+    std::vector<ContactEl> m_contacts;
+};
+
+Transform urdfTransform(const mbfile::Vec3d& xyz, const mbfile::Vec3d& rpy) {
+    return Transform(Rotation(SpaceRotationSequence, rpy[0], XAxis, rpy[1], YAxis, rpy[2], ZAxis),
+                     toVec3(xyz));
+}
+
+}  // namespace
+
+void Impl::build(const mbfile::ModelFile& f) {
+    shared.g = shared.params.g_m_per_s2;
+    system = std::make_unique<MultibodySystem>();
+    matter = std::make_unique<SimbodyMatterSubsystem>(*system);
+    forces = std::make_unique<GeneralForceSubsystem>(*system);
+
+    // Track frames.
+    level = MobilizedBody::Planar(matter->updGround(), Body::Massless());
+    Motion::Custom(level, new PathMotion(&shared, level));
+    trackMobods.push_back(level);
+    const Rotation zToX(Pi / 2, YAxis);  // F's z axis along the parent's x axis
+    for (const auto& tf : f.trackFrames) {
+        MobilizedBody parent = level;
+        if (tf.x_m != 0) {
+            MobilizedBody::Planar off(level, Body::Massless());
+            Motion::Custom(off, new OffsetMotion(&shared, tf.x_m));
+            trackMobods.push_back(off);
+            parent = off;
+        }
+        MobilizedBody::Pin roll(parent, Transform(zToX), Body::Massless(), Transform(zToX));
+        Motion::Custom(roll, new RollMotion(&shared));
+        trackMobods.push_back(roll);
+        bodyOf[tf.link] = roll;
+        trackX[tf.link] = tf.x_m;
+    }
+    // Links and joints (parents first). Joints to track frames are replaced by the track chain.
+    for (const auto& jn : f.jointOrder) {
+        const mbfile::Joint& j = f.joints.at(jn);
+        if (f.trackFrame(j.child)) continue;
+        const mbfile::Link& l = f.links.at(j.child);
+        MobilizedBody& parent = bodyOf.at(j.parent);
+        Body body = Body::Massless();
+        if (!l.massless) {
+            const Rotation R_LC(SpaceRotationSequence, l.comRpy_rad[0], XAxis, l.comRpy_rad[1],
+                                YAxis, l.comRpy_rad[2], ZAxis);
+            const Inertia Ic =
+                Inertia(Mat33(l.ixx, l.ixy, l.ixz, l.ixy, l.iyy, l.iyz, l.ixz, l.iyz, l.izz))
+                    .reexpress(~R_LC);
+            const Inertia Io = Ic.shiftFromMassCenter(toVec3(l.com_m), l.mass_kg);
+            body = Body::Rigid(MassProperties(l.mass_kg, toVec3(l.com_m), Io));
+            massive.push_back(j.child);
+        }
+        const Transform X_PJ = urdfTransform(j.xyz_m, j.rpy_rad);
+        MobilizedBody mob;
+        if (j.type == mbfile::JointType::Fixed) {
+            mob = MobilizedBody::Weld(parent, X_PJ, body, Transform());
+        } else {
+            const UnitVec3 axis(toVec3(j.axis));
+            if (j.type == mbfile::JointType::Revolute) {
+                const Transform X_JF(Rotation(axis, ZAxis));
+                mob = MobilizedBody::Pin(parent, X_PJ * X_JF, body, X_JF);
+            } else {
+                const Transform X_JF(Rotation(axis, XAxis));
+                mob = MobilizedBody::Slider(parent, X_PJ * X_JF, body, X_JF);
+            }
+            jointMobod[jn] = mob;
+        }
+        bodyOf[j.child] = mob;
+    }
+    // Forces.
+    if (shared.options.staticLoads)
+        Force::Gravity(*forces, *matter, -ZAxis, shared.g);
+    std::vector<SpringEl> springs;
+    for (const auto& e : f.springs)
+        springs.push_back({bodyOf.at(e.body1), bodyOf.at(e.body2), toVec3(e.point1),
+                           toVec3(e.point2), toVec3(e.stiffness), toVec3(e.damping),
+                           toVec3(e.preload)});
+    std::vector<TorsionEl> torsions;
+    for (const auto& e : f.torsions)
+        torsions.push_back({bodyOf.at(e.body1), bodyOf.at(e.body2),
+                            UnitVec3(toVec3(e.axis)).asVec3(), e.stiffness, e.damping});
+    std::vector<LoadEl> loads;
+    for (const auto& e : f.loads)
+        loads.push_back({bodyOf.at(e.body), toVec3(e.point), e.mass_kg, e.centrifugal, level});
+    Force::Custom(*forces, new SuspensionForce(&shared, springs, torsions, loads));
+    std::vector<ContactEl> contacts;
+    for (const auto& c : f.contacts) {
+        ContactEl e{bodyOf.at(c.wheelset), bodyOf.at(c.axleBox), bodyOf.at(c.track),
+                    c.nominalRadius_m, c.name == "front" ? 0 : 1};
+        contacts.push_back(e);
+        contactIndex[e.index] = true;
+        contactAxleBox[e.index] = e.axleBox;
+        contactTrack[e.index] = e.track;
+    }
+    if (!contacts.empty()) {
+        if (!shared.table)
+            throw InputError(f.path, f.contacts.front().line,
+                             "wheel_rail_contact elements need a contact table");
+        Force::Custom(*forces, new WheelRailForce(&shared, contacts));
+    }
+
+    system->realizeTopology();
+    state = system->getDefaultState();
+    system->realizeModel(state);
+
+    // Map of the report states.
+    int nFree = 0;
+    for (const auto& [jn, mob] : jointMobod) nFree += mob.getNumU(state);
+    (void)nFree;
+    std::map<std::string, bool> mapped;
+    for (const auto& c : f.coordinates) {
+        const int idx = stateIndex(c.state);
+        if (idx < 0 || (idx % 2 == 1 && idx < st::beta_f))
+            throw InputError(f.path, c.line,
+                             "<coordinate state=\"" + c.state + "\">: not a report coordinate "
+                             "(q1..q14, beta_f, beta_r)");
+        if (mapped.count(c.joint))
+            throw InputError(f.path, c.line, "<coordinate>: joint '" + c.joint + "' mapped twice");
+        mapped[c.joint] = true;
+        CoordMap m;
+        m.stateIndex = idx;
+        m.isBeta = idx >= st::beta_f;
+        const MobilizedBody& mob = jointMobod.at(c.joint);
+        m.qi = mob.getFirstQIndex(state);
+        m.ui = mob.getFirstUIndex(state);
+        m.joint = c.joint;
+        if (c.yawRelativeToCentre) m.yawOffsetX = f.chainRoot(f.joints.at(c.joint).child).x_m;
+        coords.push_back(m);
+        if (m.isBeta) spinJoint[idx - st::beta_f] = c.joint;
+    }
+    for (const auto& [jn, mob] : jointMobod) {
+        if (!mapped.count(jn))
+            throw InputError(f.path, 0,
+                             "<joint name=\"" + jn + "\">: its coordinate is not mapped to a "
+                             "report state (add <coordinate state=... joint=\"" + jn + "\"/>)");
+    }
+    numFree = static_cast<int>(jointMobod.size());
+}
+
+void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
+    state.setTime(t);
+    const TrackKinematics k = trackKinematics(shared.program, t);
+    level.setQToFitTransform(state, Transform());
+    for (const CoordMap& c : coords) {
+        if (c.isBeta) {
+            if (zeroSpinAngles) state.updQ()[c.qi] = 0;
+            state.updU()[c.ui] = k.V / shared.params.r0_m + y[c.stateIndex];
+        } else {
+            const double gam = -c.yawOffsetX * k.kappa, gamd = -c.yawOffsetX * k.kappaDot;
+            state.updQ()[c.qi] = y[c.stateIndex] - gam;
+            state.updU()[c.ui] = y[c.stateIndex + 1] - gamd;
+        }
+    }
+    system->prescribe(state);
+}
+
+void Impl::readDerivatives(StateVector& ydot) const {
+    ydot.setZero();
+    const TrackKinematics k = trackKinematics(shared.program, state.getTime());
+    for (const CoordMap& c : coords) {
+        const double udot = state.getUDot()[c.ui];
+        if (c.isBeta) {
+            ydot[c.stateIndex] = udot - k.Vdot / shared.params.r0_m;
+        } else {
+            ydot[c.stateIndex] = state.getU()[c.ui] - c.yawOffsetX * k.kappaDot;
+            ydot[c.stateIndex + 1] = udot - c.yawOffsetX * k.kappaDDot;
+        }
+    }
+}
+
+StateVector Impl::readState(const State& s) const {
+    StateVector y = StateVector::Zero();
+    const TrackKinematics k = trackKinematics(shared.program, s.getTime());
+    for (const CoordMap& c : coords) {
+        if (c.isBeta) {
+            y[c.stateIndex] = s.getU()[c.ui] - k.V / shared.params.r0_m;
+        } else {
+            y[c.stateIndex] = s.getQ()[c.qi] - c.yawOffsetX * k.kappa;
+            y[c.stateIndex + 1] = s.getU()[c.ui] - c.yawOffsetX * k.kappaDot;
+        }
+    }
+    return y;
+}
+
+void Impl::checkDerailment(const State& s) const {
+    if (!shared.table) return;
+    const double limit = shared.table->wheelsetLimit_m();
+    for (int i = 0; i < 2; ++i) {
+        if (!contactIndex[i]) continue;
+        system->realize(s, Stage::Position);
+        const Transform X_TA = ~contactTrack[i].getBodyTransform(s) *
+                               contactAxleBox[i].getBodyTransform(s);
+        const double y = X_TA.p()[1];
+        if (!(std::abs(y) < limit)) {
+            const char* name = i == 0 ? "front" : "rear";
+            std::ostringstream m;
+            m << "derailment: " << name << " wheelset lateral displacement " << y * 1e3
+              << " mm reached the contact table limit +-" << limit * 1e3 << " mm";
+            DerailmentError e(y, limit, m.str());
+            e.setContext(s.getTime(), name);
+            throw e;
+        }
+    }
+}
+
+}  // namespace mb
+
+// ---- MultibodyModel ---------------------------------------------------------------------------
+
+struct MultibodyModel::Impl : mb::Impl {};
+
+MultibodyModel::MultibodyModel(const std::string& modelFile, BogieParameters params,
+                               std::shared_ptr<const RsgeoTable> table)
+    : MultibodyModel(modelFile, std::move(params), std::move(table), Options{}) {}
+
+MultibodyModel::MultibodyModel(const std::string& modelFile, BogieParameters params,
+                               std::shared_ptr<const RsgeoTable> table, Options options)
+    : m(std::make_unique<Impl>()) {
+    m->path = mbfile::resolveModelPath(modelFile);
+    m->shared.params = std::move(params);
+    m->shared.table = std::move(table);
+    m->shared.options = options;
+    const mbfile::ModelFile f = mbfile::readModelFile(m->path, m->shared.params);
+    m->build(f);
+}
+
+MultibodyModel::~MultibodyModel() = default;
+
+void MultibodyModel::setProgram(const OperatingProgram& program) { m->shared.program = program; }
+const OperatingProgram& MultibodyModel::program() const { return m->shared.program; }
+const std::string& MultibodyModel::modelFile() const { return m->path; }
+
+double MultibodyModel::derailmentLimit_m() const {
+    return m->shared.table ? m->shared.table->wheelsetLimit_m()
+                           : std::numeric_limits<double>::infinity();
+}
+
+namespace {
+void checkStateDerailment(double t, const StateVector& y, double limit) {
+    const struct {
+        int index;
+        const char* name;
+    } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
+    for (const auto& w : ws) {
+        if (!(std::abs(y[w.index]) < limit)) {
+            std::ostringstream msg;
+            msg << "derailment: " << w.name << " wheelset lateral displacement "
+                << y[w.index] * 1e3 << " mm reached the contact table limit +-" << limit * 1e3
+                << " mm";
+            DerailmentError e(y[w.index], limit, msg.str());
+            e.setContext(t, w.name);
+            throw e;
+        }
+    }
+}
+}  // namespace
+
+void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
+    if (m->shared.table && (m->contactIndex[0] || m->contactIndex[1]))
+        checkStateDerailment(t, y, derailmentLimit_m());
+    m->setState(t, y, true);
+    m->system->realize(m->state, SimTK::Stage::Acceleration);
+    m->readDerivatives(ydot);
+}
+
+ContactOutput MultibodyModel::contacts(double t, const StateVector& y) {
+    if (m->shared.table && (m->contactIndex[0] || m->contactIndex[1]))
+        checkStateDerailment(t, y, derailmentLimit_m());
+    m->setState(t, y, true);
+    m->system->realize(m->state, SimTK::Stage::Dynamics);
+    return m->shared.lastContacts;
+}
+
+int MultibodyModel::numFreeMobilities() const { return m->numFree; }
+int MultibodyModel::numCoordinates() const { return m->state.getNQ(); }
+int MultibodyModel::numMobilities() const { return m->state.getNU(); }
+int MultibodyModel::numAuxiliaryStates() const { return m->state.getNZ(); }
+
+std::vector<MultibodyModel::BodyInfo> MultibodyModel::bodies() const {
+    std::vector<BodyInfo> out;
+    for (const auto& name : m->massive) {
+        const SimTK::MobilizedBody& b = m->bodyOf.at(name);
+        const SimTK::MassProperties& mp = b.getDefaultMassProperties();
+        BodyInfo i;
+        i.name = name;
+        i.mass_kg = mp.getMass();
+        const SimTK::Vec3 c = mp.getMassCenter();
+        i.com_m = {c[0], c[1], c[2]};
+        const SimTK::Inertia Ic = mp.calcCentralInertia();
+        const SimTK::Vec3 d = Ic.getMoments();
+        i.inertia_kg_m2 = {d[0], d[1], d[2]};
+        out.push_back(i);
+    }
+    return out;
+}
+
+std::vector<std::string> MultibodyModel::extraColumns() const {
+    std::vector<std::string> c;
+    if (!m->spinJoint[0].empty()) c.push_back("spin_f_rad");
+    if (!m->spinJoint[1].empty()) c.push_back("spin_r_rad");
+    return c;
+}
+
+Eigen::Matrix<double, 16, 1> MultibodyModel::generalizedForces(double t, const StateVector& y) {
+    using namespace SimTK;
+    m->setState(t, y, true);
+    m->system->realize(m->state, Stage::Acceleration);
+    const Vector& mobF = m->system->getMobilityForces(m->state, Stage::Dynamics);
+    const Vector_<SpatialVec>& bodyF = m->system->getRigidBodyForces(m->state, Stage::Dynamics);
+    Vector knownUdot(m->state.getNU(), 0.0);
+    for (const MobilizedBody& tb : m->trackMobods) {
+        for (int i = 0; i < tb.getNumU(m->state); ++i) {
+            const int ui = tb.getFirstUIndex(m->state) + i;
+            knownUdot[ui] = m->state.getUDot()[ui];
+        }
+    }
+    Vector residual;
+    m->matter->calcResidualForceIgnoringConstraints(m->state, mobF, bodyF, knownUdot, residual);
+    Eigen::Matrix<double, 16, 1> Q = Eigen::Matrix<double, 16, 1>::Zero();
+    for (const auto& c : m->coords) {
+        const int k = c.isBeta ? 14 + (c.stateIndex - st::beta_f) : c.stateIndex / 2;
+        Q[k] = -residual[c.ui];
+    }
+    return Q;
+}
+
+Eigen::Matrix<double, 16, 1> MultibodyModel::massDiagonal(double t, const StateVector& y) {
+    using namespace SimTK;
+    m->setState(t, y, true);
+    m->system->realize(m->state, Stage::Position);
+    Matrix M;
+    m->matter->calcM(m->state, M);
+    Eigen::Matrix<double, 16, 1> d = Eigen::Matrix<double, 16, 1>::Zero();
+    for (const auto& c : m->coords) {
+        const int k = c.isBeta ? 14 + (c.stateIndex - st::beta_f) : c.stateIndex / 2;
+        d[k] = M(c.ui, c.ui);
+    }
+    return d;
+}
+
+double MultibodyModel::energy(double t, const StateVector& y) {
+    m->setState(t, y, true);
+    m->system->realize(m->state, SimTK::Stage::Dynamics);
+    return m->system->calcEnergy(m->state);
+}
+
+mb::Impl& multibodyImpl(MultibodyModel& model) { return model.impl(); }
+
+}  // namespace bogie

@@ -1,0 +1,160 @@
+// Simbody's integrators behind the TimeIntegrator interface, over the full Simbody state (the
+// spin angles and the track-frame coordinates included), and the "simbody" model-factory hook.
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "bogie/analysis/model_factory.h"
+#include "bogie/common/errors.h"
+#include "bogie/models/multibody_model.h"
+#include "multibody_impl.h"
+
+namespace bogie {
+
+namespace {
+
+bool isSundialsName(const std::string& n) { return n == "sdirk" || n == "esdirk" || n == "bdf"; }
+
+class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
+public:
+    SimbodyIntegratorImpl(MultibodyModel& model, const SolverSettings& settings,
+                          const std::string& kind)
+        : m_model(model), m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
+
+    std::string name() const override { return "simbody-" + m_kind; }
+
+    void initialize(double t0, const StateVector& y0) override {
+        using namespace SimTK;
+        const SimTK::MultibodySystem& sys = *m_impl.system;
+        if (m_kind == "rk-merson") m_integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
+        else if (m_kind == "rk3") m_integ = std::make_unique<RungeKutta3Integrator>(sys);
+        else if (m_kind == "rk2") m_integ = std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
+        else if (m_kind == "verlet") m_integ = std::make_unique<VerletIntegrator>(sys);
+        else m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
+        m_integ->setAccuracy(m_settings.rtol);
+        if (m_settings.maxStep_s > 0) m_integ->setMaximumStepSize(m_settings.maxStep_s);
+        m_integ->setReturnEveryInternalStep(true);
+        m_integ->setAllowInterpolation(true);
+        // Keep the spin angles of an earlier run (restart); zero on the first start.
+        m_impl.setState(t0, y0, !m_started);
+        m_started = true;
+        m_integ->initialize(m_impl.state);
+        m_steps0 = 0;
+    }
+
+    StateVector advanceTo(double tOut) override {
+        using namespace SimTK;
+        if (!m_integ) throw SolverError("simbody integrator: advanceTo() before initialize()");
+        try {
+            while (m_integ->getTime() < tOut) {
+                if (m_integ->getNumStepsTaken() - m_steps0 > m_settings.maxSteps)
+                    throw SolverError("simbody integrator: more than solver.max_steps steps");
+                const Integrator::SuccessfulStepStatus st = m_integ->stepTo(tOut);
+                if (st == Integrator::EndOfSimulation)
+                    throw SolverError("simbody integrator: end of simulation at t = " +
+                                      std::to_string(m_integ->getTime()) + " s: " +
+                                      Integrator::getTerminationReasonString(
+                                          m_integ->getTerminationReason()));
+                m_impl.checkDerailment(m_integ->getState());
+            }
+        } catch (const DerailmentError&) {
+            throw;
+        } catch (const SolverError&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw SolverError(std::string("simbody integrator failed at t = ") +
+                              std::to_string(m_integ->getTime()) + " s: " + e.what());
+        }
+        const State& s = m_integ->getState();
+        StateVector y = m_impl.readState(s);
+        if (!y.allFinite())
+            throw SolverError("simbody integrator: non-finite state at t = " +
+                              std::to_string(s.getTime()) + " s");
+        return y;
+    }
+
+    IntegratorStats stats() const override {
+        IntegratorStats st;
+        if (!m_integ) return st;
+        st.steps = m_integ->getNumStepsTaken();
+        st.rhsEvaluations = m_integ->getNumRealizations();
+        st.errorTestFailures = m_integ->getNumErrorTestFailures();
+        st.nonlinearFailures = m_integ->getNumConvergenceTestFailures();
+        return st;
+    }
+
+    std::vector<std::pair<std::string, double>> extraOutputs() const override {
+        std::vector<std::pair<std::string, double>> out;
+        if (!m_integ) return out;
+        const char* names[2] = {"spin_f_rad", "spin_r_rad"};
+        for (int i = 0; i < 2; ++i) {
+            if (m_impl.spinJoint[i].empty()) continue;
+            out.emplace_back(names[i], jointQ(m_impl.spinJoint[i]));
+        }
+        return out;
+    }
+
+    double energy() const override {
+        const SimTK::State& s = m_integ->getState();
+        m_impl.system->realize(s, SimTK::Stage::Dynamics);
+        return m_impl.system->calcEnergy(s);
+    }
+
+    double jointQ(const std::string& joint) const override {
+        auto it = m_impl.jointMobod.find(joint);
+        if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
+        return it->second.getOneQ(m_integ->getState(), 0);
+    }
+
+private:
+    MultibodyModel& m_model;
+    mb::Impl& m_impl;
+    SolverSettings m_settings;
+    std::string m_kind;
+    std::unique_ptr<SimTK::Integrator> m_integ;
+    bool m_started = false;
+    long m_steps0 = 0;
+};
+
+}  // namespace
+
+std::vector<std::string> simbodyIntegratorNames() {
+    return {"rk-merson", "rk3", "rk2", "verlet", "cpodes"};
+}
+
+std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
+                                                      const SolverSettings& settings,
+                                                      std::string* warning) {
+    std::string kind = settings.name.empty() ? "rk-merson" : settings.name;
+    if (isSundialsName(kind)) {
+        if (warning)
+            *warning = "solver '" + kind + "' is a reference-model (SUNDIALS) solver; the simbody "
+                       "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
+                       "verlet | cpodes)";
+        kind = "rk-merson";
+    }
+    bool known = false;
+    for (const auto& n : simbodyIntegratorNames()) known = known || n == kind;
+    if (!known) {
+        std::string list;
+        for (const auto& n : simbodyIntegratorNames()) list += (list.empty() ? "" : ", ") + n;
+        throw InputError("unknown simbody solver '" + kind + "' (known: " + list + ")");
+    }
+    return std::make_unique<SimbodyIntegratorImpl>(model, settings, kind);
+}
+
+void registerMultibodyModel() {
+    registerModelBuilder("simbody", [](const Scenario& s, ModelSetup& m) {
+        auto model = std::make_unique<MultibodyModel>(s.modelFile, m.parameters, m.table);
+        model->setProgram(s.program());
+        std::string warning;
+        m.integrator = makeSimbodyIntegrator(*model, s.solver, &warning);
+        if (!warning.empty()) m.warnings.push_back(warning);
+        m.extraColumns = model->extraColumns();
+        m.model = std::move(model);
+    });
+}
+
+}  // namespace bogie
