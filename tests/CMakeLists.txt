@@ -14,6 +14,16 @@ bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cp
 bogie_add_test(test_cli cli/test_cli_table.cpp)
 add_dependencies(test_cli bogie)
 
+# Multibody (Simbody) model tests: link bogie_multibody (the only library that includes Simbody).
+function(bogie_add_multibody_test name)
+  bogie_add_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bogie_multibody)
+  target_compile_definitions(${name} PRIVATE BOGIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+bogie_add_multibody_test(test_multibody_model_file multibody/test_model_file.cpp)
+bogie_add_multibody_test(test_multibody_suspension multibody/test_suspension.cpp)
+bogie_add_multibody_test(test_multibody_contact multibody/test_contact.cpp)
+
 if(BOGIE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

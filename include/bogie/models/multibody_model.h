@@ -104,6 +104,10 @@ public:
     virtual double jointQ(const std::string& joint) const = 0;
 };
 
+/// Value of a model-file expression (the text inside ${...}) over the parameter keys.
+/// @throws InputError for an unknown key or a malformed expression.
+double evaluateModelExpression(const std::string& expr, const BogieParameters& p);
+
 /// Hooks the "simbody" model into buildModel() (model_factory.h). Called by the bogie program.
 void registerMultibodyModel();
 

@@ -646,4 +646,8 @@ double MultibodyModel::energy(double t, const StateVector& y) {
 
 mb::Impl& multibodyImpl(MultibodyModel& model) { return model.impl(); }
 
+double evaluateModelExpression(const std::string& expr, const BogieParameters& p) {
+    return mbfile::evaluateExpression(expr, p);
+}
+
 }  // namespace bogie

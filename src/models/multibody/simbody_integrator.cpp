@@ -35,7 +35,7 @@ public:
         else m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
         m_integ->setAccuracy(m_settings.rtol);
         if (m_settings.maxStep_s > 0) m_integ->setMaximumStepSize(m_settings.maxStep_s);
-        m_integ->setReturnEveryInternalStep(true);
+        m_integ->setReturnEveryInternalStep(m_kind != "cpodes");
         m_integ->setAllowInterpolation(true);
         // Keep the spin angles of an earlier run (restart); zero on the first start.
         m_impl.setState(t0, y0, !m_started);
@@ -137,6 +137,15 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
     }
     bool known = false;
     for (const auto& n : simbodyIntegratorNames()) known = known || n == kind;
+    if (kind == "cpodes") {
+        // Measured: libSimTKmath's bundled CPodes exports the same N_V* symbols as the system
+        // SUNDIALS 6 that the reference model links; in one process the dynamic linker binds
+        // CPodes' calls to SUNDIALS 6's N_VSpace (different N_Vector ops layout) and Simbody
+        // aborts in CPodeInit (nvector_SimTK.h:84 treatAsConst). See docs/multibody-model.md.
+        throw InputError("simbody solver 'cpodes' is unavailable in this build: Simbody's CPodes "
+                         "clashes with the SUNDIALS library linked for the reference model "
+                         "(duplicate N_V* symbols); use rk-merson, rk3, rk2 or verlet");
+    }
     if (!known) {
         std::string list;
         for (const auto& n : simbodyIntegratorNames()) list += (list.empty() ? "" : ", ") + n;

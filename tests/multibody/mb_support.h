@@ -1,0 +1,62 @@
+#pragma once
+// Helpers of the multibody tests: the report parameters and table, the two models, simulations.
+#include <memory>
+#include <string>
+
+#include "bogie/analysis/signal.h"
+#include "bogie/analysis/simulation.h"
+#include "bogie/models/multibody_model.h"
+#include "bogie/models/reference_model.h"
+#include "bogie/parameters/bogie_parameters.h"
+#include "bogie/rsgeo/rsgeo_table.h"
+
+namespace bogie::test {
+
+inline const std::string kModels = BOGIE_SOURCE_DIR "/models";
+inline const std::string kCooperrider = kModels + "/cooperrider.urdf";
+inline const std::string kMbData = BOGIE_TEST_DIR "/multibody/data";
+
+inline const BogieParameters& reportParameters() {
+    static const BogieParameters p = loadParameters(BOGIE_TEST_DATA_DIR "/parameters/report.yaml");
+    return p;
+}
+inline std::shared_ptr<const RsgeoTable> reportTable() {
+    static const auto t = std::make_shared<RsgeoTable>(
+        RsgeoTable::read(BOGIE_TEST_DATA_DIR "/tables/report-equivalent.dat"));
+    return t;
+}
+
+inline OperatingProgram program(double V, double R_m = 0, double phi_rad = 0) {
+    OperatingProgram p;
+    p.start.speed_mps = V;
+    p.start.curvature_per_m = R_m > 0 ? 1.0 / R_m : 0.0;
+    p.start.superelevation_rad = phi_rad;
+    return p;
+}
+
+struct Run {
+    TrajectoryRecorder rec;
+    SimulationResult result;
+    double frequency(int state, double window) const {
+        return crossingFrequency(rec.t, rec.series(state), rec.t.back() - window, rec.t.back());
+    }
+    double amplitude(int state, double t0, double t1) const {
+        return halfRange(rec.t, rec.series(state), t0, t1);
+    }
+};
+
+inline std::unique_ptr<Run> simulate(BogieModel& model, TimeIntegrator& integ, const StateVector& y0,
+                                     double tEnd, double dt = 2e-3) {
+    auto r = std::make_unique<Run>();
+    r->result = runSimulation(model, integ, 0.0, y0, tEnd, dt, &r->rec);
+    return r;
+}
+
+inline SolverSettings solver(const std::string& name, double rtol) {
+    SolverSettings s;
+    s.name = name;
+    s.rtol = rtol;
+    return s;
+}
+
+}  // namespace bogie::test

@@ -1,0 +1,245 @@
+// Wheel/rail contact and whole-model behaviour of the multibody model against the reference model:
+// creepages to first order, stability at 40 m/s and hunting at 130 m/s (frequency), curving
+// equilibrium at R = 1000 m, 2 deg, 30 m/s, derailment.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+#include "mb_support.h"
+#include "support/temp_dir.h"
+
+using namespace bogie;
+using namespace bogie::test;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A random state with typical magnitudes (1 mm, 1 mrad, 1 cm/s, 10 mrad/s, beta 0.1 rad/s).
+StateVector typicalState(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    StateVector y;
+    for (int k = 1; k <= 14; ++k) {
+        const bool lengthLike = k == 1 || k == 3 || k == 5 || k == 9 || k == 10 || k == 13;
+        y[st::q(k)] = u(rng) * 1e-3;
+        y[st::qdot(k)] = u(rng) * (lengthLike ? 1e-2 : 1e-2);
+    }
+    y[st::beta_f] = u(rng) * 0.1;
+    y[st::beta_r] = u(rng) * 0.1;
+    return y;
+}
+
+double maxCreepageDifference(const ContactOutput& a, const ContactOutput& b) {
+    double d = 0;
+    for (int w = 0; w < 2; ++w)
+        for (int s = 0; s < 2; ++s) {
+            d = std::max(d, std::abs(a[w][s].xi_x - b[w][s].xi_x));
+            d = std::max(d, std::abs(a[w][s].xi_y - b[w][s].xi_y));
+            // spin creepage [1/m] times a typical semi-axis 5 mm -> dimensionless
+            d = std::max(d, 5e-3 * std::abs(a[w][s].xi_s_per_m - b[w][s].xi_s_per_m));
+        }
+    return d;
+}
+
+}  // namespace
+
+// The creepages from the slip velocity of the wheel's material point equal the report's linearised
+// formulas (ch. 2.4, Appendix C) to first order: scaling a random state by s, the difference
+// shrinks like s^2 (straight track: on a curve the report's nominal a and the curve terms differ at
+// first order in kappa times the state, see docs/multibody-model.md).
+TEST(MultibodyContact, CreepagesEqualTheReportsToFirstOrder) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    ReferenceModel ref(reportParameters(), reportTable());
+    mb.setProgram(program(50));
+    ref.setProgram(program(50));
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 5; ++trial) {
+        const StateVector y = typicalState(rng);
+        double prev = 0, prevRatio = 0;
+        for (const double s : {1.0, 0.1, 0.01}) {
+            const StateVector ys = s * y;
+            const double d = maxCreepageDifference(mb.contacts(0, ys), ref.contacts(0, ys));
+            // first-order size of the creepages at this scale, for the record
+            const double size = maxCreepageDifference(ref.contacts(0, ys), ref.contacts(0, 0 * ys));
+            if (s < 1.0) {
+                const double ratio = d / prev;
+                std::printf("trial %d scale %.2g: difference %.3g (creepage size %.3g), ratio %.3g\n",
+                            trial, s, d, size, ratio);
+                // second order: ratio ~ 0.01 per factor 10 (allow 0.03: the table's piecewise
+                // linear columns add kinks); once both are at round-off (1e-15) stop.
+                if (d > 1e-13) {
+                    EXPECT_LT(ratio, 0.03) << "trial " << trial << " scale " << s;
+                }
+                prevRatio = ratio;
+            }
+            prev = d;
+        }
+        (void)prevRatio;
+    }
+}
+
+TEST(MultibodyContact, StableAt40mps) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(40));
+    auto integ = makeSimbodyIntegrator(mb, solver("rk-merson", 1e-6));
+    StateVector y0 = StateVector::Zero();
+    y0[st::q1] = 1e-3;
+    auto run = simulate(mb, *integ, y0, 3.0);
+    const double a = run->amplitude(st::q1, 2.5, 3.0);
+    std::printf("40 m/s: q1 amplitude in 2.5..3 s %.4g mm (from 1 mm)\n", a * 1e3);
+    EXPECT_LT(a, 0.05e-3);  // decayed to under 5 % of the initial offset
+}
+
+// 130 m/s, from q1 = 1 mm: both models reach the hunting limit cycle; frequency over the last 2 s
+// of 10 s. The reference model hunts at about 5.7 Hz (report: just under 6 Hz).
+TEST(MultibodyContact, HuntsAt130mpsAtTheReferenceFrequency) {
+    StateVector y0 = StateVector::Zero();
+    y0[st::q1] = 1e-3;
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(130));
+    auto mi = makeSimbodyIntegrator(mb, solver("rk-merson", 1e-5));
+    auto runM = simulate(mb, *mi, y0, 10.0);
+    ReferenceModel ref(reportParameters(), reportTable());
+    ref.setProgram(program(130));
+    auto ri = makeSundialsIntegrator(ref, solver("bdf", 1e-8));
+    auto runR = simulate(ref, *ri, y0, 10.0);
+    const double fM = runM->frequency(st::q1, 2.0), fR = runR->frequency(st::q1, 2.0);
+    const double aM = runM->amplitude(st::q1, 8, 10), aR = runR->amplitude(st::q1, 8, 10);
+    std::printf("130 m/s hunting: multibody %.4f Hz, %.3f mm; reference %.4f Hz, %.3f mm; "
+                "frequency difference %.2f %%\n",
+                fM, aM * 1e3, fR, aR * 1e3, 100 * (fM / fR - 1));
+    EXPECT_GT(aM, 3e-3);  // grown from 1 mm to a limit cycle of several mm
+    EXPECT_GT(aR, 3e-3);
+    EXPECT_NEAR(fM, fR, 0.05 * fR);
+}
+
+namespace {
+
+struct Equilibrium {
+    StateVector y;
+};
+
+// Settles by simulation (6 s), then Newton on the right-hand side (the lightly damped modes of
+// the report's equations would need a long run); central-difference Jacobian over the 30 states.
+StateVector settle(BogieModel& model, TimeIntegrator& integ, double tEnd) {
+    auto run = simulate(model, integ, StateVector::Zero(), tEnd, 0.01);
+    StateVector y = run->result.finalState;
+    StateVector f;
+    for (int it = 0; it < 10; ++it) {
+        model.rhs(0, y, f);
+        Eigen::Matrix<double, kNumStates, kNumStates> J;
+        for (int j = 0; j < kNumStates; ++j) {
+            const double h = 1e-7 * std::max(1e-3, std::abs(y[j]));
+            StateVector yp = y, ym = y, fp, fm;
+            yp[j] += h;
+            ym[j] -= h;
+            model.rhs(0, yp, fp);
+            model.rhs(0, ym, fm);
+            J.col(j) = (fp - fm) / (2 * h);
+        }
+        const StateVector dy = J.fullPivLu().solve(-f);
+        y += dy;
+        if (dy.cwiseAbs().maxCoeff() < 1e-12) break;
+    }
+    model.rhs(0, y, f);
+    // the equilibrium near the settled state (lateral displacements within 0.1 mm; the car-body
+    // roll is still swinging slowly after 6 s), residual accelerations tiny
+    for (int k : {st::q1, st::q3, st::q5})
+        EXPECT_LT(std::abs(y[k] - run->result.finalState[k]), 1e-4) << stateName(k);
+    EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-6);
+    return y;
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+// Curve R = 1000 m, 2 deg, 30 m/s. The wheelsets agree within 0.5 mm. The frame does not, and the
+// difference is explained term by term (docs/multibody-model.md, "Curve equilibrium"):
+//  (1) load path of the carried half car: here its weight enters the frame at the secondary
+//      suspension, so its lateral component m_c/2 g sin(phi) shifts the frame against the
+//      wheelsets by that force over the four primary lateral springs; the report adds it to the
+//      wheelsets (m_x g Phi_se). Moving the carried load onto the axle boxes in the model file
+//      (no code change) removes this part;
+//  (2) the chord offset: the wheelsets are measured in their own local track frames on the arc,
+//      the report springs them to the frame as if on the chord, b^2/(2R) = 0.58 mm.
+TEST(MultibodyContact, CurveEquilibriumMatchesTheReferenceModel) {
+    const BogieParameters& p = reportParameters();
+    const double R = 1000, phi = 2 * kPi / 180, V = 30;
+    ReferenceModel ref(p, reportTable());
+    ref.setProgram(program(V, R, phi));
+    auto ri = makeSundialsIntegrator(ref, solver("bdf", 1e-8));
+    const StateVector yr = settle(ref, *ri, 6);
+
+    MultibodyModel mb(kCooperrider, p, reportTable());
+    mb.setProgram(program(V, R, phi));
+    auto mi = makeSimbodyIntegrator(mb, solver("rk-merson", 1e-7));
+    const StateVector ym = settle(mb, *mi, 6);
+
+    // Variant: the report's load path (half car on the axle boxes; primary preload frame only).
+    std::string text = readText(kCooperrider);
+    text = std::regex_replace(text, std::regex("\\(m_f_kg/4 \\+ m_c_kg/8\\) \\* g_m_per_s2"),
+                              "m_f_kg/4 * g_m_per_s2");
+    text = std::regex_replace(text, std::regex("body=\"frame\" point=\"0 (\\$\\{-?d2_m\\}) \\$\\{h2_m\\}\" mass=\"\\$\\{m_c_kg/4\\}\""),
+                              "body=\"axlebox_front\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"/>"
+                              "<carried_load name=\"x$1\" body=\"axlebox_rear\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"");
+    TempDir dir;
+    const std::string variant = dir.file("report-load-path.urdf");
+    std::ofstream(variant) << text;
+    MultibodyModel mv(variant, p, reportTable());
+    mv.setProgram(program(V, R, phi));
+    auto vi = makeSimbodyIntegrator(mv, solver("rk-merson", 1e-7));
+    const StateVector yv = settle(mv, *vi, 6);
+
+    auto mm = [](double x) { return x * 1e3; };
+    std::printf("curve equilibrium [mm]      q1 front   q3 rear    q5 frame   (q8 car body [mrad])\n");
+    std::printf("  reference                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yr[st::q1]), mm(yr[st::q3]), mm(yr[st::q5]), mm(yr[st::q8]));
+    std::printf("  multibody                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(ym[st::q1]), mm(ym[st::q3]), mm(ym[st::q5]), mm(ym[st::q8]));
+    std::printf("  multibody, report loads  %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yv[st::q1]), mm(yv[st::q3]), mm(yv[st::q5]), mm(yv[st::q8]));
+    EXPECT_NEAR(ym[st::q1], yr[st::q1], 0.5e-3);
+    EXPECT_NEAR(ym[st::q3], yr[st::q3], 0.5e-3);
+    EXPECT_NEAR(yv[st::q1], yr[st::q1], 0.5e-3);
+    EXPECT_NEAR(yv[st::q3], yr[st::q3], 0.5e-3);
+    // (1) the load-path shift of the frame: m_c/2 g sin(phi) over 4 k1 (0.1 mm: the primary
+    // lateral springs are not the only path, the secondary and the wheelset motion share it).
+    const double loadPath = p.m_c_kg / 2 * p.g_m_per_s2 * std::sin(phi) / (4 * p.k1_N_per_m);
+    EXPECT_NEAR(yv[st::q5] - ym[st::q5], loadPath, 0.1e-3);
+    // (2) the remaining frame difference is the chord offset b^2/(2R), within 0.1 mm.
+    const double chord = p.b_m * p.b_m / (2 * R);
+    EXPECT_NEAR(yr[st::q5] - yv[st::q5], chord, 0.1e-3);
+}
+
+TEST(MultibodyContact, DerailmentIsReportedWithTimeAndWheelset) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(30));
+    StateVector y = StateVector::Zero();
+    y[st::q3] = -1.0;  // far outside the table
+    StateVector f;
+    try {
+        mb.rhs(1.5, y, f);
+        FAIL() << "no derailment";
+    } catch (const DerailmentError& e) {
+        EXPECT_EQ(e.wheelset(), "rear");
+        EXPECT_DOUBLE_EQ(e.time_s(), 1.5);
+    }
+    // in a simulation: a large initial lateral velocity throws the front wheelset off the table
+    StateVector y0 = StateVector::Zero();
+    y0[st::q1_dot] = 5.0;
+    auto integ = makeSimbodyIntegrator(mb, solver("rk-merson", 1e-6));
+    auto run = simulate(mb, *integ, y0, 1.0);
+    EXPECT_TRUE(run->result.derailed);
+    EXPECT_EQ(run->result.derailedWheelset, "front");
+}

@@ -1,0 +1,215 @@
+// Model files: topology (16 DOF + 2 spin coordinates), Table 2.1 masses and inertias, parameter
+// substitution, the second model file, and a clear error for each kind of bad file.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "bogie/common/errors.h"
+#include "mb_support.h"
+#include "support/temp_dir.h"
+
+using namespace bogie;
+using namespace bogie::test;
+using ::testing::HasSubstr;
+
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Loads a model text written to a temporary file; returns the InputError message ("" if none).
+std::string loadError(const std::string& text) {
+    TempDir d;
+    const std::string f = d.file("bad.urdf");
+    std::ofstream(f) << text;
+    try {
+        MultibodyModel m(f, reportParameters(), reportTable());
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::string cooperrider() { return readText(kCooperrider); }
+
+std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    if (p != std::string::npos) s.replace(p, from.size(), to);
+    return s;
+}
+
+}  // namespace
+
+TEST(MultibodyModelFile, CooperriderHas16DofAndTwoSpinCoordinates) {
+    MultibodyModel m(kCooperrider, reportParameters(), reportTable());
+    // 16 DOF: wheelsets 2 x (lateral, vertical, yaw, roll, spin), frame 5, car body roll 1.
+    EXPECT_EQ(m.numFreeMobilities(), 16);
+    // The 30 report states are 14 (q, qdot) pairs and 2 spin speeds; the Simbody state adds the
+    // 2 spin angles: 16 free q + 16 free u = 32 = 30 + 2.
+    EXPECT_EQ(m.extraColumns(), (std::vector<std::string>{"spin_f_rad", "spin_r_rad"}));
+    EXPECT_EQ(m.numAuxiliaryStates(), 0);  // our spring-dampers carry no z (LinearBushing would)
+    // Prescribed track frames: centre Planar (3) + 2 offset Planars (3 each) + 3 roll pins.
+    EXPECT_EQ(m.numMobilities(), 16 + 3 + 6 + 3);
+}
+
+TEST(MultibodyModelFile, MassesAndInertiasAreTable21) {
+    const BogieParameters& p = reportParameters();
+    MultibodyModel m(kCooperrider, p, reportTable());
+    const auto bodies = m.bodies();
+    ASSERT_EQ(bodies.size(), 4u);
+    int found = 0;
+    for (const auto& b : bodies) {
+        std::array<double, 3> I{};
+        double mass = 0;
+        std::array<double, 3> com{0, 0, 0};
+        if (b.name == "wheelset_front" || b.name == "wheelset_rear") {
+            mass = p.m_w_kg;
+            I = {p.I_wx_kg_m2, p.I_wy_kg_m2, p.I_wz_kg_m2};
+        } else if (b.name == "frame") {
+            mass = p.m_f_kg;
+            I = {p.I_fx_kg_m2, p.I_fy_kg_m2, p.I_fz_kg_m2};
+        } else if (b.name == "carbody") {
+            mass = p.m_c_kg;
+            I = {p.I_cx_kg_m2, p.I_cx_kg_m2, p.I_cx_kg_m2};
+            com = {0, 0, p.h4_m};
+        } else {
+            ADD_FAILURE() << "unexpected body " << b.name;
+            continue;
+        }
+        ++found;
+        // Exact up to the %.17g round trip of the substitution and Simbody's inertia shifts.
+        EXPECT_NEAR(b.mass_kg, mass, 1e-12 * mass) << b.name;
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(b.com_m[i], com[i], 1e-14) << b.name;
+        }
+        // Principal moments come out of an eigen-decomposition in any order: compare sorted.
+        auto a = b.inertia_kg_m2;
+        std::sort(a.begin(), a.end());
+        std::sort(I.begin(), I.end());
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], I[i], 1e-9 * I[i]) << b.name;
+    }
+    EXPECT_EQ(found, 4);
+}
+
+TEST(MultibodyModelFile, NoParameterValueIsRepeatedInTheModelFiles) {
+    // One source of truth: every number of the parameter set enters through ${...}.
+    for (const std::string& f : {kCooperrider, kModels + "/cooperrider-yaw-damper.urdf"}) {
+        std::string text = readText(f);
+        text = std::regex_replace(text, std::regex("<!--[\\s\\S]*?-->"), "");
+        text = std::regex_replace(text, std::regex("\\$\\{[^}]*\\}"), "");
+        int count = 0;
+        const BogieParameters& p = reportParameters();
+        const ParameterKey* keys = parameterKeys(count);
+        for (int i = 0; i < count; ++i) {
+            std::ostringstream v;
+            v << p.*(keys[i].member);
+            if (v.str().size() < 4) continue;  // 0.15 and similar short values are too generic
+            EXPECT_EQ(text.find(v.str()), std::string::npos) << f << " repeats " << keys[i].key;
+        }
+    }
+}
+
+TEST(MultibodyModelFile, ExpressionsOverParameterKeys) {
+    const BogieParameters& p = reportParameters();
+    EXPECT_DOUBLE_EQ(evaluateModelExpression("r0_m + h1_m", p), p.r0_m + p.h1_m);
+    EXPECT_DOUBLE_EQ(evaluateModelExpression("-(m_f_kg/4 + m_c_kg/8) * g_m_per_s2", p),
+                     -(p.m_f_kg / 4 + p.m_c_kg / 8) * p.g_m_per_s2);
+    EXPECT_DOUBLE_EQ(evaluateModelExpression("2*3-4/8", p), 5.5);
+    EXPECT_THROW(evaluateModelExpression("r0_m +", p), InputError);
+    EXPECT_THROW(evaluateModelExpression("nonsense_key", p), InputError);
+}
+
+TEST(MultibodyModelFile, YawDamperVariantLoadsAndRunsWithoutCodeChanges) {
+    MultibodyModel m(kModels + "/cooperrider-yaw-damper.urdf", reportParameters(), reportTable());
+    EXPECT_EQ(m.numFreeMobilities(), 16);
+    m.setProgram(program(60));
+    auto integ = makeSimbodyIntegrator(m, solver("rk-merson", 1e-5));
+    StateVector y0 = StateVector::Zero();
+    y0[st::q1] = 1e-3;
+    auto run = simulate(m, *integ, y0, 0.5);
+    EXPECT_FALSE(run->result.derailed);
+    EXPECT_TRUE(run->result.finalState.allFinite());
+    // The extra dampers act on the frame yaw relative to the car body: its yaw rate responds.
+    StateVector y = StateVector::Zero();
+    y[st::q6_dot] = 0.01;
+    MultibodyModel base(kCooperrider, reportParameters(), reportTable());
+    base.setProgram(program(60));
+    StateVector f1, f2;
+    m.rhs(0, y, f1);
+    base.rhs(0, y, f2);
+    const double D6 = reportParameters().D6_N_m_s_per_rad;
+    // Twice the yaw damping: the extra angular deceleration is D6 * 0.01 / Ifz.
+    EXPECT_NEAR(f2[st::q6_dot] - f1[st::q6_dot], D6 * 0.01 / reportParameters().I_fz_kg_m2,
+                1e-6 * D6 * 0.01 / reportParameters().I_fz_kg_m2);
+}
+
+TEST(MultibodyModelFile, MalformedXmlIsAnErrorWithTheLine) {
+    const std::string e = loadError(replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>",
+                                                "<link name=\"frame_lat\">"));
+    EXPECT_THAT(e, HasSubstr("malformed XML"));
+    EXPECT_THAT(e, HasSubstr("bad.urdf:"));
+}
+
+TEST(MultibodyModelFile, UnknownElementIsAnErrorNamingIt) {
+    const std::string e = loadError(replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>",
+                                                "<link name=\"frame_lat\"/><yaw_dampr name=\"x\"/>"));
+    EXPECT_THAT(e, HasSubstr("unknown element <yaw_dampr>"));
+}
+
+TEST(MultibodyModelFile, MissingMassIsAnErrorNamingTheLink) {
+    const std::string e =
+        loadError(replaceOnce(cooperrider(), "<mass value=\"${m_f_kg}\"/>", ""));
+    EXPECT_THAT(e, HasSubstr("<link name=\"frame\">: <inertial> without <mass"));
+}
+
+TEST(MultibodyModelFile, JointToMissingLinkIsAnErrorNamingTheJoint) {
+    const std::string e = loadError(replaceOnce(
+        cooperrider(), "<parent link=\"frame_rolled\"/>", "<parent link=\"frame_roled\"/>"));
+    EXPECT_THAT(e, HasSubstr("<joint name=\"frame_pitch\">: parent link 'frame_roled' does not exist"));
+}
+
+TEST(MultibodyModelFile, CycleIsAnError) {
+    // frame_lat's parent becomes frame (its own descendant): frame_lat -> ... -> frame -> frame_lat.
+    const std::string e = loadError(replaceOnce(
+        cooperrider(), "<parent link=\"track\"/> <child link=\"frame_lat\"/>",
+        "<parent link=\"frame\"/> <child link=\"frame_lat\"/>"));
+    EXPECT_THAT(e, HasSubstr("cycle"));
+}
+
+TEST(MultibodyModelFile, SecondParentIsAnError) {
+    const std::string e = loadError(replaceOnce(
+        cooperrider(), "<link name=\"frame_lat\"/>",
+        "<link name=\"frame_lat\"/><joint name=\"extra\" type=\"fixed\"><parent link=\"track\"/>"
+        "<child link=\"frame_vert\"/></joint>"));
+    EXPECT_THAT(e, HasSubstr("already has a parent joint"));
+}
+
+TEST(MultibodyModelFile, SuspensionElementErrorsNameTheElement) {
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "body2=\"carbody\" point2=\"0 ${d2_m}",
+                                      "body2=\"car_body\" point2=\"0 ${d2_m}")),
+                HasSubstr("<spring_damper name=\"secondary_left\">: body2 'car_body' is not a link"));
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "stiffness=\"${k6_N_m_per_rad}\"", "")),
+                HasSubstr("<torsion_spring_damper name=\"secondary_yaw\">: missing attribute 'stiffness'"));
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "axis=\"0 0 1\"\n", "axis=\"0 0 1\" stifness=\"1\"\n")),
+                HasSubstr("unknown attribute 'stifness'"));
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "${k1_N_per_m}", "${k1_N_per_mm}")),
+                HasSubstr("unknown parameter key 'k1_N_per_mm'"));
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "<coordinate state=\"q8\" joint=\"carbody_roll\"/>", "")),
+                HasSubstr("<joint name=\"carbody_roll\">: its coordinate is not mapped"));
+}
+
+TEST(MultibodyModelFile, MasslessTerminalLinkIsAnError) {
+    const std::string e = loadError(replaceOnce(
+        cooperrider(), "<link name=\"frame_lat\"/>",
+        "<link name=\"frame_lat\"/><joint name=\"dangling\" type=\"fixed\"><parent link=\"frame\"/>"
+        "<child link=\"tip\"/></joint><link name=\"tip\"/>"));
+    EXPECT_THAT(e, HasSubstr("<link name=\"tip\">: a massless link must not be terminal"));
+}
