@@ -64,9 +64,17 @@ struct CoordMap {
     std::string joint;
 };
 
+/// The mobilizer that carries a model-file joint, and which of its coordinates.
+struct JointRef {
+    SimTK::MobilizedBody mob;
+    int k = 0;
+};
+
 struct Impl {
     std::string path;
     Shared shared;
+    mbfile::ModelFile file;
+    bool curved = false;   ///< track frames built for a curve (arc offsets) or straight track
     std::unique_ptr<SimTK::MultibodySystem> system;
     std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter;
     std::unique_ptr<SimTK::GeneralForceSubsystem> forces;
@@ -74,7 +82,7 @@ struct Impl {
     SimTK::MobilizedBody level;
     std::vector<SimTK::MobilizedBody> trackMobods;   ///< prescribed track-frame mobilizers
     std::map<std::string, SimTK::MobilizedBody> bodyOf;   ///< by link name
-    std::map<std::string, SimTK::MobilizedBody> jointMobod;
+    std::map<std::string, JointRef> jointMobod;   ///< by joint name
     std::map<std::string, double> trackX;
     std::vector<std::string> massive;
     std::vector<CoordMap> coords;
@@ -83,6 +91,8 @@ struct Impl {
     SimTK::MobilizedBody contactAxleBox[2], contactTrack[2];
     int numFree = 0;
 
+    /// (Re)builds the Simbody system for the model file (track topology by `curved`). Force and
+    /// motion elements keep a pointer to `shared`, so an Impl must not move after build().
     void build(const mbfile::ModelFile& f);
     /// Sets the work state from the 30 report states (and prescribes the track frames).
     void setState(double t, const StateVector& y, bool zeroSpinAngles);

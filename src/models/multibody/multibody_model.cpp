@@ -7,6 +7,7 @@
 #include <Simbody.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "bogie/common/errors.h"
@@ -309,6 +310,22 @@ Transform urdfTransform(const mbfile::Vec3d& xyz, const mbfile::Vec3d& rpy) {
 }  // namespace
 
 void Impl::build(const mbfile::ModelFile& f) {
+    // reset everything derived from an earlier build (the Force/Motion elements die with system)
+    forces.reset();
+    matter.reset();
+    system.reset();
+    state = State();
+    level = MobilizedBody();
+    trackMobods.clear();
+    bodyOf.clear();
+    jointMobod.clear();
+    trackX.clear();
+    massive.clear();
+    coords.clear();
+    spinJoint[0].clear();
+    spinJoint[1].clear();
+    contactIndex[0] = contactIndex[1] = false;
+    numFree = 0;
     shared.g = shared.params.g_m_per_s2;
     system = std::make_unique<MultibodySystem>();
     matter = std::make_unique<SimbodyMatterSubsystem>(*system);
@@ -319,25 +336,75 @@ void Impl::build(const mbfile::ModelFile& f) {
     Motion::Custom(level, new PathMotion(&shared, level));
     trackMobods.push_back(level);
     const Rotation zToX(Pi / 2, YAxis);  // F's z axis along the parent's x axis
+    // Straight track (no curvature in the program): the local track frames are the centre frame
+    // shifted along x (welds, no prescribed motion: fewer bodies, cheaper). In a curve each local
+    // frame sits on the arc (offset Planar) and is rolled about its own x axis.
+    MobilizedBody centreRoll;
     for (const auto& tf : f.trackFrames) {
-        MobilizedBody parent = level;
-        if (tf.x_m != 0) {
-            MobilizedBody::Planar off(level, Body::Massless());
-            Motion::Custom(off, new OffsetMotion(&shared, tf.x_m));
-            trackMobods.push_back(off);
-            parent = off;
+        if (tf.x_m == 0) {
+            centreRoll = MobilizedBody::Pin(level, Transform(zToX), Body::Massless(), Transform(zToX));
+            Motion::Custom(centreRoll, new RollMotion(&shared));
+            trackMobods.push_back(centreRoll);
         }
-        MobilizedBody::Pin roll(parent, Transform(zToX), Body::Massless(), Transform(zToX));
+    }
+    for (const auto& tf : f.trackFrames) {
+        trackX[tf.link] = tf.x_m;
+        if (tf.x_m == 0) {
+            bodyOf[tf.link] = centreRoll;
+            continue;
+        }
+        if (!curved) {
+            bodyOf[tf.link] =
+                MobilizedBody::Weld(centreRoll, Transform(Vec3(tf.x_m, 0, 0)), Body::Massless(),
+                                    Transform());
+            continue;
+        }
+        MobilizedBody::Planar off(level, Body::Massless());
+        Motion::Custom(off, new OffsetMotion(&shared, tf.x_m));
+        trackMobods.push_back(off);
+        MobilizedBody::Pin roll(off, Transform(zToX), Body::Massless(), Transform(zToX));
         Motion::Custom(roll, new RollMotion(&shared));
         trackMobods.push_back(roll);
         bodyOf[tf.link] = roll;
-        trackX[tf.link] = tf.x_m;
     }
     // Links and joints (parents first). Joints to track frames are replaced by the track chain.
+    // Consecutive revolute joints through massless links that no element refers to are fused
+    // into one Universal (2 axes) or Gimbal (3 axes) mobilizer: same kinematics (body-fixed
+    // sequence of the joint axes), fewer bodies, faster (docs/multibody-model.md).
+    std::set<std::string> referenced;
+    for (const auto& e : f.springs) referenced.insert({e.body1, e.body2});
+    for (const auto& e : f.torsions) referenced.insert({e.body1, e.body2});
+    for (const auto& e : f.loads) referenced.insert(e.body);
+    for (const auto& e : f.contacts) referenced.insert({e.wheelset, e.axleBox, e.track});
+    auto unit = [](const mbfile::Vec3d& a) { return UnitVec3(toVec3(a)).asVec3(); };
+    auto fusableNext = [&](const std::string& link) -> const mbfile::Joint* {
+        const mbfile::Link& L = f.links.at(link);
+        if (!L.massless || referenced.count(link) || L.childJoints.size() != 1) return nullptr;
+        const mbfile::Joint& nj = f.joints.at(L.childJoints[0]);
+        if (nj.type != mbfile::JointType::Revolute) return nullptr;
+        for (int i = 0; i < 3; ++i)
+            if (nj.xyz_m[i] != 0 || nj.rpy_rad[i] != 0) return nullptr;
+        return &nj;
+    };
+    std::set<std::string> consumed;
     for (const auto& jn : f.jointOrder) {
+        if (consumed.count(jn)) continue;
         const mbfile::Joint& j = f.joints.at(jn);
         if (f.trackFrame(j.child)) continue;
-        const mbfile::Link& l = f.links.at(j.child);
+        std::vector<const mbfile::Joint*> chain{&j};
+        if (j.type == mbfile::JointType::Revolute) {
+            const Vec3 a1 = unit(j.axis);
+            if (const mbfile::Joint* j2 = fusableNext(j.child);
+                j2 && std::abs(dot(a1, unit(j2->axis))) < 1e-12) {
+                chain.push_back(j2);
+                const Vec3 a3 = cross(a1, unit(j2->axis));
+                if (const mbfile::Joint* j3 = fusableNext(j2->child);
+                    j3 && dot(a3, unit(j3->axis)) > 1 - 1e-12)
+                    chain.push_back(j3);
+            }
+        }
+        const std::string child = chain.back()->child;
+        const mbfile::Link& l = f.links.at(child);
         MobilizedBody& parent = bodyOf.at(j.parent);
         Body body = Body::Massless();
         if (!l.massless) {
@@ -348,11 +415,24 @@ void Impl::build(const mbfile::ModelFile& f) {
                     .reexpress(~R_LC);
             const Inertia Io = Ic.shiftFromMassCenter(toVec3(l.com_m), l.mass_kg);
             body = Body::Rigid(MassProperties(l.mass_kg, toVec3(l.com_m), Io));
-            massive.push_back(j.child);
+            massive.push_back(child);
         }
         const Transform X_PJ = urdfTransform(j.xyz_m, j.rpy_rad);
         MobilizedBody mob;
-        if (j.type == mbfile::JointType::Fixed) {
+        if (chain.size() > 1) {
+            const Vec3 a1 = unit(chain[0]->axis), a2 = unit(chain[1]->axis), a3 = cross(a1, a2);
+            Mat33 cols;
+            for (int i = 0; i < 3; ++i) {
+                cols(i, 0) = a1[i];
+                cols(i, 1) = a2[i];
+                cols(i, 2) = a3[i];
+            }
+            const Transform X_JF(Rotation(cols, true));
+            if (chain.size() == 2)
+                mob = MobilizedBody::Universal(parent, X_PJ * X_JF, body, X_JF);
+            else
+                mob = MobilizedBody::Gimbal(parent, X_PJ * X_JF, body, X_JF);
+        } else if (j.type == mbfile::JointType::Fixed) {
             mob = MobilizedBody::Weld(parent, X_PJ, body, Transform());
         } else {
             const UnitVec3 axis(toVec3(j.axis));
@@ -363,9 +443,13 @@ void Impl::build(const mbfile::ModelFile& f) {
                 const Transform X_JF(Rotation(axis, XAxis));
                 mob = MobilizedBody::Slider(parent, X_PJ * X_JF, body, X_JF);
             }
-            jointMobod[jn] = mob;
         }
-        bodyOf[j.child] = mob;
+        for (std::size_t k = 0; k < chain.size(); ++k) {
+            if (chain[k]->type != mbfile::JointType::Fixed)
+                jointMobod[chain[k]->name] = JointRef{mob, static_cast<int>(k)};
+            consumed.insert(chain[k]->name);
+        }
+        bodyOf[child] = mob;
     }
     // Forces.
     if (shared.options.staticLoads)
@@ -404,9 +488,6 @@ void Impl::build(const mbfile::ModelFile& f) {
     system->realizeModel(state);
 
     // Map of the report states.
-    int nFree = 0;
-    for (const auto& [jn, mob] : jointMobod) nFree += mob.getNumU(state);
-    (void)nFree;
     std::map<std::string, bool> mapped;
     for (const auto& c : f.coordinates) {
         const int idx = stateIndex(c.state);
@@ -420,15 +501,15 @@ void Impl::build(const mbfile::ModelFile& f) {
         CoordMap m;
         m.stateIndex = idx;
         m.isBeta = idx >= st::beta_f;
-        const MobilizedBody& mob = jointMobod.at(c.joint);
-        m.qi = mob.getFirstQIndex(state);
-        m.ui = mob.getFirstUIndex(state);
+        const JointRef& jr = jointMobod.at(c.joint);
+        m.qi = QIndex(jr.mob.getFirstQIndex(state) + jr.k);
+        m.ui = UIndex(jr.mob.getFirstUIndex(state) + jr.k);
         m.joint = c.joint;
         if (c.yawRelativeToCentre) m.yawOffsetX = f.chainRoot(f.joints.at(c.joint).child).x_m;
         coords.push_back(m);
         if (m.isBeta) spinJoint[idx - st::beta_f] = c.joint;
     }
-    for (const auto& [jn, mob] : jointMobod) {
+    for (const auto& [jn, jr] : jointMobod) {
         if (!mapped.count(jn))
             throw InputError(f.path, 0,
                              "<joint name=\"" + jn + "\">: its coordinate is not mapped to a "
@@ -520,13 +601,21 @@ MultibodyModel::MultibodyModel(const std::string& modelFile, BogieParameters par
     m->shared.params = std::move(params);
     m->shared.table = std::move(table);
     m->shared.options = options;
-    const mbfile::ModelFile f = mbfile::readModelFile(m->path, m->shared.params);
-    m->build(f);
+    m->file = mbfile::readModelFile(m->path, m->shared.params);
+    m->build(m->file);
 }
 
 MultibodyModel::~MultibodyModel() = default;
 
-void MultibodyModel::setProgram(const OperatingProgram& program) { m->shared.program = program; }
+void MultibodyModel::setProgram(const OperatingProgram& program) {
+    m->shared.program = program;
+    const bool curved = program.start.curvature_per_m != 0 || program.radiusRate_m_per_s != 0;
+    if (curved != m->curved) {  // straight <-> curve: rebuild the track-frame topology
+        m->curved = curved;
+        const mbfile::ModelFile f = m->file;
+        m->build(f);
+    }
+}
 const OperatingProgram& MultibodyModel::program() const { return m->shared.program; }
 const std::string& MultibodyModel::modelFile() const { return m->path; }
 

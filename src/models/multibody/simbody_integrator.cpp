@@ -30,7 +30,10 @@ public:
         const SimTK::MultibodySystem& sys = *m_impl.system;
         if (m_kind == "rk-merson") m_integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
         else if (m_kind == "rk3") m_integ = std::make_unique<RungeKutta3Integrator>(sys);
-        else if (m_kind == "rk2") m_integ = std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
+        else if (m_kind == "rk2") m_integ = std::make_unique<RungeKutta2Integrator>(sys);
+        else if (m_kind == "rk-feldberg") m_integ = std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
+        else if (m_kind == "semi-explicit-euler2")
+            m_integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
         else if (m_kind == "verlet") m_integ = std::make_unique<VerletIntegrator>(sys);
         else m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
         m_integ->setAccuracy(m_settings.rtol);
@@ -105,7 +108,7 @@ public:
     double jointQ(const std::string& joint) const override {
         auto it = m_impl.jointMobod.find(joint);
         if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
-        return it->second.getOneQ(m_integ->getState(), 0);
+        return it->second.mob.getOneQ(m_integ->getState(), it->second.k);
     }
 
 private:
@@ -121,7 +124,7 @@ private:
 }  // namespace
 
 std::vector<std::string> simbodyIntegratorNames() {
-    return {"rk-merson", "rk3", "rk2", "verlet", "cpodes"};
+    return {"rk-merson", "rk-feldberg", "rk3", "rk2", "verlet", "semi-explicit-euler2", "cpodes"};
 }
 
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
@@ -131,8 +134,8 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
     if (isSundialsName(kind)) {
         if (warning)
             *warning = "solver '" + kind + "' is a reference-model (SUNDIALS) solver; the simbody "
-                       "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
-                       "verlet | cpodes)";
+                       "model uses rk-merson (choose with solver.name: rk-merson | rk-feldberg | "
+                       "rk3 | rk2 | verlet | semi-explicit-euler2)";
         kind = "rk-merson";
     }
     bool known = false;
@@ -144,7 +147,8 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
         // aborts in CPodeInit (nvector_SimTK.h:84 treatAsConst). See docs/multibody-model.md.
         throw InputError("simbody solver 'cpodes' is unavailable in this build: Simbody's CPodes "
                          "clashes with the SUNDIALS library linked for the reference model "
-                         "(duplicate N_V* symbols); use rk-merson, rk3, rk2 or verlet");
+                         "(duplicate N_V* symbols); use rk-merson, rk-feldberg, rk3, rk2, verlet or "
+                         "semi-explicit-euler2");
     }
     if (!known) {
         std::string list;
