@@ -23,6 +23,8 @@ endfunction()
 bogie_add_multibody_test(test_multibody_model_file multibody/test_model_file.cpp)
 bogie_add_multibody_test(test_multibody_suspension multibody/test_suspension.cpp)
 bogie_add_multibody_test(test_multibody_contact multibody/test_contact.cpp)
+bogie_add_multibody_test(test_multibody_cli multibody/test_cli_simbody.cpp)
+add_dependencies(test_multibody_cli bogie)
 
 if(BOGIE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

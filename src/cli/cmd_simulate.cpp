@@ -114,6 +114,8 @@ int runSimulate(const SimulateOptions& o) {
         {"superelevation_deg", s.superelevation_deg},
         {"output_step_s", s.outputStep_s},
         {"overrides", o.sets}};
+    if (m.model->name() == "simbody")
+        info["model_file"] = s.modelFile.empty() ? std::string("models/cooperrider.urdf") : s.modelFile;
     writer.finish(r, info);
     std::cout << "model: " << m.model->name() << ", parameters: " << m.parameters.name
               << ", table: " << s.table << ", solver: " << m.integrator->name() << "\n";

@@ -49,6 +49,14 @@ double maxCreepageDifference(const ContactOutput& a, const ContactOutput& b) {
     return d;
 }
 
+// Additional penetration [m] (Appendix D), divided by a typical static penetration of 0.1 mm.
+double maxPenetrationDifference(const ContactOutput& a, const ContactOutput& b) {
+    double d = 0;
+    for (int w = 0; w < 2; ++w)
+        for (int s = 0; s < 2; ++s) d = std::max(d, std::abs(a[w][s].dq_m - b[w][s].dq_m) / 1e-4);
+    return d;
+}
+
 }  // namespace
 
 // The creepages from the slip velocity of the wheel's material point equal the report's linearised
@@ -83,6 +91,38 @@ TEST(MultibodyContact, CreepagesEqualTheReportsToFirstOrder) {
             prev = d;
         }
         (void)prevRatio;
+    }
+}
+
+// The additional penetration from the exact projection equals the report's small-angle formula
+// (Appendix D, listing dynamic_aux) to first order: on straight track the difference shrinks like
+// s^2. In a curve the centred report state has the wheelsets yawed by -+b/R against their local
+// track, and the exact projection keeps the second-order effect of that yaw: the contact point
+// moves in by a_w (b/R)^2/2, i.e. a_w (b/R)^2/2 sin(delta) ~ 1e-8 m of penetration at R = 1000 m
+// (1e-4 of the static penetration), independent of the state's scale.
+TEST(MultibodyContact, PenetrationEqualsTheReportsToFirstOrder) {
+    for (const double R : {0.0, 1000.0}) {
+        MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+        ReferenceModel ref(reportParameters(), reportTable());
+        mb.setProgram(program(50, R, R > 0 ? 0.035 : 0.0));
+        ref.setProgram(program(50, R, R > 0 ? 0.035 : 0.0));
+        std::mt19937 rng(11);
+        for (int trial = 0; trial < 5; ++trial) {
+            const StateVector y = typicalState(rng);
+            const double d1 = maxPenetrationDifference(mb.contacts(0, y), ref.contacts(0, y));
+            const double d2 =
+                maxPenetrationDifference(mb.contacts(0, 0.1 * y), ref.contacts(0, 0.1 * y));
+            std::printf("R %g trial %d: penetration difference %.3g -> %.3g (x 0.1 mm)\n", R,
+                        trial, d1, d2);
+            if (R == 0) {
+                if (d1 > 1e-12) {
+                    EXPECT_LT(d2 / d1, 0.03);
+                }
+            } else {
+                EXPECT_LT(d1, 3e-3);   // first-order part times small y plus the constant below
+                EXPECT_LT(d2, 2e-4);   // the b/R yaw effect: <= 2e-8 m
+            }
+        }
     }
 }
 

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -347,6 +348,9 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
 
     // Pass 2 (urdfdom): links and joints.
     CaptureHandler capture;
+    // console_bridge's output handler is process-global: one parse at a time (parallel sweeps).
+    static std::mutex parseMutex;
+    std::lock_guard<std::mutex> lock(parseMutex);
     console_bridge::useOutputHandler(&capture);
     urdf::ModelInterfaceSharedPtr u;
     try {
