@@ -49,6 +49,18 @@ double maxCreepageDifference(const ContactOutput& a, const ContactOutput& b) {
     return d;
 }
 
+// Contact force components in the track frame (creep and normal), divided by 66.7 kN (N0).
+double maxForceDifference(const ContactOutput& a, const ContactOutput& b) {
+    double d = 0;
+    for (int w = 0; w < 2; ++w)
+        for (int s = 0; s < 2; ++s)
+            for (double x : {a[w][s].Fx_N - b[w][s].Fx_N, a[w][s].Fy_N - b[w][s].Fy_N,
+                             a[w][s].Fz_N - b[w][s].Fz_N, a[w][s].Ny_N - b[w][s].Ny_N,
+                             a[w][s].Nz_N - b[w][s].Nz_N})
+                d = std::max(d, std::abs(x) / 66.7e3);
+    return d;
+}
+
 // Additional penetration [m] (Appendix D), divided by a typical static penetration of 0.1 mm.
 double maxPenetrationDifference(const ContactOutput& a, const ContactOutput& b) {
     double d = 0;
@@ -91,6 +103,14 @@ TEST(MultibodyContact, CreepagesEqualTheReportsToFirstOrder) {
             prev = d;
         }
         (void)prevRatio;
+        // The contact forces in the track frame, from the same creepages and penetrations: the
+        // difference is second order too (ratio ~0.01 per factor 10 of the state).
+        const double f1 = maxForceDifference(mb.contacts(0, 0.1 * y), ref.contacts(0, 0.1 * y));
+        const double f2 = maxForceDifference(mb.contacts(0, 0.01 * y), ref.contacts(0, 0.01 * y));
+        std::printf("trial %d forces: difference %.3g -> %.3g of N0\n", trial, f1, f2);
+        if (f1 > 1e-12) {
+            EXPECT_LT(f2 / f1, 0.03);
+        }
     }
 }
 
