@@ -83,7 +83,6 @@ struct Impl {
     std::vector<SimTK::MobilizedBody> trackMobods;   ///< prescribed track-frame mobilizers
     std::map<std::string, SimTK::MobilizedBody> bodyOf;   ///< by link name
     std::map<std::string, JointRef> jointMobod;   ///< by joint name
-    std::map<std::string, double> trackX;
     std::vector<std::string> massive;
     std::vector<CoordMap> coords;
     std::string spinJoint[2];

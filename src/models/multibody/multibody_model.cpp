@@ -319,7 +319,6 @@ void Impl::build(const mbfile::ModelFile& f) {
     trackMobods.clear();
     bodyOf.clear();
     jointMobod.clear();
-    trackX.clear();
     massive.clear();
     coords.clear();
     spinJoint[0].clear();
@@ -348,7 +347,6 @@ void Impl::build(const mbfile::ModelFile& f) {
         }
     }
     for (const auto& tf : f.trackFrames) {
-        trackX[tf.link] = tf.x_m;
         if (tf.x_m == 0) {
             bodyOf[tf.link] = centreRoll;
             continue;

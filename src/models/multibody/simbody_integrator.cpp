@@ -21,7 +21,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
 public:
     SimbodyIntegratorImpl(MultibodyModel& model, const SolverSettings& settings,
                           const std::string& kind)
-        : m_model(model), m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
+        : m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
 
     std::string name() const override { return "simbody-" + m_kind; }
 
@@ -41,8 +41,11 @@ public:
         m_integ->setReturnEveryInternalStep(m_kind != "cpodes");
         m_integ->setAllowInterpolation(true);
         // Keep the spin angles of an earlier run (restart); zero on the first start.
-        m_impl.setState(t0, y0, !m_started);
-        m_started = true;
+        const std::vector<double> spin = m_spinAngles;
+        m_impl.setState(t0, y0, true);
+        std::size_t k = 0;
+        for (const auto& c : m_impl.coords)
+            if (c.isBeta && k < spin.size()) m_impl.state.updQ()[c.qi] = spin[k++];
         m_integ->initialize(m_impl.state);
         m_steps0 = 0;
     }
@@ -71,6 +74,9 @@ public:
                               std::to_string(m_integ->getTime()) + " s: " + e.what());
         }
         const State& s = m_integ->getState();
+        m_spinAngles.clear();
+        for (const auto& c : m_impl.coords)
+            if (c.isBeta) m_spinAngles.push_back(s.getQ()[c.qi]);
         StateVector y = m_impl.readState(s);
         if (!y.allFinite())
             throw SolverError("simbody integrator: non-finite state at t = " +
@@ -112,12 +118,11 @@ public:
     }
 
 private:
-    MultibodyModel& m_model;
     mb::Impl& m_impl;
     SolverSettings m_settings;
     std::string m_kind;
     std::unique_ptr<SimTK::Integrator> m_integ;
-    bool m_started = false;
+    std::vector<double> m_spinAngles;   ///< at the last advanceTo (kept over a restart)
     long m_steps0 = 0;
 };
 
