@@ -303,3 +303,70 @@ TEST(MultibodyContact, DerailmentIsReportedWithTimeAndWheelset) {
     EXPECT_TRUE(run->result.derailed);
     EXPECT_EQ(run->result.derailedWheelset, "front");
 }
+
+namespace {
+
+using Jacobian = Eigen::Matrix<double, kNumStates, kNumStates>;
+
+// Central-difference Jacobian of the 30-state right-hand side at the centred state.
+Jacobian centredJacobian(BogieModel& m, double V) {
+    m.setProgram(program(V));
+    Jacobian J;
+    for (int j = 0; j < kNumStates; ++j) {
+        StateVector yp = StateVector::Zero(), ym = StateVector::Zero(), fp, fm;
+        yp[j] = 1e-7;
+        ym[j] = -1e-7;
+        m.rhs(0, yp, fp);
+        m.rhs(0, ym, fm);
+        J.col(j) = (fp - fm) / 2e-7;
+    }
+    return J;
+}
+
+// Real part of the least-damped eigenvalue in the hunting band 2.5..7.5 Hz (the band excludes the
+// undamped frame-pitch pair at 7.9 Hz and the 0.22 Hz car-body mode).
+double huntingRealPart(const Jacobian& J) {
+    Eigen::EigenSolver<Jacobian> es(J);
+    double best = -1e300;
+    for (int i = 0; i < kNumStates; ++i) {
+        const auto l = es.eigenvalues()[i];
+        const double f = l.imag() / (2 * kPi);
+        if (f > 2.5 && f < 7.5) best = std::max(best, l.real());
+    }
+    return best;
+}
+
+}  // namespace
+
+// At 120 m/s the reference model hunts (its linear critical speed is about 119 m/s) and the multibody
+// model does not yet (about 123 m/s). Row by row, the gap is explained by three places where the
+// report's equations leave out terms (docs/multibody-model.md, "Open points"):
+//  - wheelset roll rows (q11, q12): the report's F(22)/F(24) take the moment of the contact forces as
+//    a_w times their vertical components; here the lateral creep and normal forces also act at r
+//    below the axle, roll moment r (Fy + Ny) (d(roll acceleration)/d(yaw) 15 600 against 385 1/s^2).
+//    This is most of the gap (+0.20 1/s);
+//  - frame roll row (q7): the static-load geometric stiffness (-0.04 1/s);
+//  - wheelset yaw rows (q2, q4): gyroscopic coupling Iwy V/r0 (+0.007 1/s).
+// Replacing those five rows of the multibody Jacobian by the reference's reproduces the reference's
+// eigenvalue to 0.002 1/s.
+TEST(MultibodyContact, CriticalSpeedGapComesFromTheContactRollMoment) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    ReferenceModel ref(reportParameters(), reportTable());
+    const Jacobian Jm = centredJacobian(mb, 120), Jr = centredJacobian(ref, 120);
+    const double rm = huntingRealPart(Jm), rr = huntingRealPart(Jr);
+    auto withReferenceRows = [&](const std::vector<int>& rows) {
+        Jacobian Jx = Jm;
+        for (int r : rows) Jx.row(r) = Jr.row(r);
+        return huntingRealPart(Jx);
+    };
+    const double rollOnly = withReferenceRows({st::q11_dot, st::q12_dot});
+    const double all = withReferenceRows(
+        {st::q11_dot, st::q12_dot, st::q7_dot, st::q2_dot, st::q4_dot});
+    std::printf("hunting eigenvalue real part at 120 m/s: multibody %.4f, reference %.4f; multibody "
+                "with the report's wheelset roll rows %.4f, also frame roll and wheelset yaw rows "
+                "%.4f 1/s\n", rm, rr, rollOnly, all);
+    EXPECT_GT(rollOnly - rm, 0.15);
+    EXPECT_NEAR(all, rr, 0.002);
+    EXPECT_LT(rm, 0);
+    EXPECT_GT(rr, 0);
+}
