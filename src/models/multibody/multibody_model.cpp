@@ -42,14 +42,17 @@ namespace {
 
 // Level bogie-centre track frame: Planar (q = heading, x, y in ground), velocity prescribed:
 // it moves at V along its own x and turns at -V kappa (positive curvature: right-hand curve).
+// (It reads its own heading through the matter subsystem: a MobilizedBody handle held here would
+// be a reference cycle, mobilizer -> motion -> handle, and leak the system.)
 class PathMotion : public Motion::Custom::Implementation {
 public:
-    PathMotion(const Shared* sh, MobilizedBody mobod) : m_sh(sh), m_mobod(mobod) {}
+    PathMotion(const Shared* sh, const SimbodyMatterSubsystem* matter, MobilizedBodyIndex ix)
+        : m_sh(sh), m_matter(matter), m_ix(ix) {}
     Motion::Level getLevel(const State&) const override { return Motion::Velocity; }
     void calcPrescribedVelocity(const State& s, int nu, Real* u) const override {
         assert(nu == 3);
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
-        const Real th = m_mobod.getOneQ(s, 0);
+        const Real th = m_matter->getMobilizedBody(m_ix).getOneQ(s, 0);
         u[0] = -k.V * k.kappa;
         u[1] = k.V * std::cos(th);
         u[2] = k.V * std::sin(th);
@@ -57,7 +60,7 @@ public:
     void calcPrescribedVelocityDot(const State& s, int nu, Real* udot) const override {
         assert(nu == 3);
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
-        const Real th = m_mobod.getOneQ(s, 0);
+        const Real th = m_matter->getMobilizedBody(m_ix).getOneQ(s, 0);
         const Real thd = -k.V * k.kappa;
         udot[0] = -(k.Vdot * k.kappa + k.V * k.kappaDot);
         udot[1] = k.Vdot * std::cos(th) - k.V * std::sin(th) * thd;
@@ -66,7 +69,8 @@ public:
 
 private:
     const Shared* m_sh;
-    MobilizedBody m_mobod;
+    const SimbodyMatterSubsystem* m_matter;
+    MobilizedBodyIndex m_ix;
 };
 
 // Pose of a local track frame x ahead on the arc, relative to the level centre frame.
@@ -332,7 +336,7 @@ void Impl::build(const mbfile::ModelFile& f) {
 
     // Track frames.
     level = MobilizedBody::Planar(matter->updGround(), Body::Massless());
-    Motion::Custom(level, new PathMotion(&shared, level));
+    Motion::Custom(level, new PathMotion(&shared, matter.get(), level.getMobilizedBodyIndex()));
     trackMobods.push_back(level);
     const Rotation zToX(Pi / 2, YAxis);  // F's z axis along the parent's x axis
     // Straight track (no curvature in the program): the local track frames are the centre frame
