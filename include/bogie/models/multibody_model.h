@@ -86,8 +86,8 @@ private:
     std::unique_ptr<Impl> m;
 };
 
-/// Simbody's integrators over the full Simbody state: "rk-merson" (default), "rk-feldberg",
-/// "rk3", "rk2", "verlet", "semi-explicit-euler2". Accuracy = settings.rtol; max step =
+/// Simbody's integrators over the full Simbody state: "rk-merson" (default), "rk3", "rk2",
+/// "semi-explicit-euler2". Accuracy = settings.rtol; max step =
 /// settings.maxStep_s. "cpodes" is refused with an explanation: Simbody's bundled CPodes and the
 /// system SUNDIALS 6 (reference model) export the same N_V* symbols and cannot share a process.
 /// A SUNDIALS name (sdirk, esdirk, bdf) selects the default with a warning in `warning`.

@@ -18,7 +18,7 @@
 /// #   or {from: DIR/final_state.csv}, optionally with overrides beside `from`
 /// ramps: {speed_mps: {rate: -0.5}, radius_m: {rate: -20}, superelevation_deg: {rate: 0.2}}
 /// solver: {name: sdirk, rtol: 1.0e-8, atol: 1.0e-10, max_step_s: 0.01}
-/// #   reference model: sdirk (ARKODE ESDIRK) | bdf (CVODE); simbody: rk-merson | rk-feldberg | rk3 | rk2 | verlet | semi-explicit-euler2
+/// #   reference model: sdirk (ARKODE ESDIRK) | bdf (CVODE); simbody: rk-merson | rk3 | rk2 | semi-explicit-euler2
 /// model_file: models/cooperrider.urdf   # multibody model only
 /// ```
 /// Superelevation is limited to |phi| <= 10 deg, the radius must be positive and at least 100 m.

@@ -31,10 +31,8 @@ public:
         if (m_kind == "rk-merson") m_integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
         else if (m_kind == "rk3") m_integ = std::make_unique<RungeKutta3Integrator>(sys);
         else if (m_kind == "rk2") m_integ = std::make_unique<RungeKutta2Integrator>(sys);
-        else if (m_kind == "rk-feldberg") m_integ = std::make_unique<RungeKuttaFeldbergIntegrator>(sys);
         else if (m_kind == "semi-explicit-euler2")
             m_integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
-        else if (m_kind == "verlet") m_integ = std::make_unique<VerletIntegrator>(sys);
         else m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
         m_integ->setAccuracy(m_settings.rtol);
         if (m_settings.maxStep_s > 0) m_integ->setMaximumStepSize(m_settings.maxStep_s);
@@ -129,7 +127,11 @@ private:
 }  // namespace
 
 std::vector<std::string> simbodyIntegratorNames() {
-    return {"rk-merson", "rk-feldberg", "rk3", "rk2", "verlet", "semi-explicit-euler2", "cpodes"};
+    // Measured on straight track at 130 m/s (docs/multibody-model.md): rk-merson, rk3 and rk2 agree;
+    // semi-explicit-euler2 is within 0.6 % in hunting frequency. Simbody's RK Feldberg (decays to the
+    // centred state at rtol 1e-5) and Verlet (derails at 1e-4) were unreliable here and are not
+    // offered.
+    return {"rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
 }
 
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
@@ -139,8 +141,8 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
     if (isSundialsName(kind)) {
         if (warning)
             *warning = "solver '" + kind + "' is a reference-model (SUNDIALS) solver; the simbody "
-                       "model uses rk-merson (choose with solver.name: rk-merson | rk-feldberg | "
-                       "rk3 | rk2 | verlet | semi-explicit-euler2)";
+                       "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
+                       "semi-explicit-euler2)";
         kind = "rk-merson";
     }
     bool known = false;
@@ -152,8 +154,7 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
         // aborts in CPodeInit (nvector_SimTK.h:84 treatAsConst). See docs/multibody-model.md.
         throw InputError("simbody solver 'cpodes' is unavailable in this build: Simbody's CPodes "
                          "clashes with the SUNDIALS library linked for the reference model "
-                         "(duplicate N_V* symbols); use rk-merson, rk-feldberg, rk3, rk2, verlet or "
-                         "semi-explicit-euler2");
+                         "(duplicate N_V* symbols); use rk-merson, rk3, rk2 or semi-explicit-euler2");
     }
     if (!known) {
         std::string list;
