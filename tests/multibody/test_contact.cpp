@@ -370,3 +370,35 @@ TEST(MultibodyContact, CriticalSpeedGapComesFromTheContactRollMoment) {
     EXPECT_LT(rm, 0);
     EXPECT_GT(rr, 0);
 }
+
+// The report's ramped run (v = 35 + 0.1 t m/s, R = 1500 - 20 t m, superelevation 2 + 0.2 t deg),
+// short variant (6 s of the report's 50): the ramps of speed, radius and superelevation drive the
+// track frames (path motion, arc offsets, roll) and the wheelsets follow the reference model's
+// within 0.5 mm at every output after the first second's transient.
+TEST(MultibodyContact, RampedRunFollowsTheReferenceModel) {
+    OperatingProgram prog = program(35, 1500, 2 * kPi / 180);
+    prog.speedRate_mps2 = 0.1;
+    prog.radiusRate_m_per_s = -20;
+    prog.superelevationRate_rad_per_s = 0.2 * kPi / 180;
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(prog);
+    ReferenceModel ref(reportParameters(), reportTable());
+    ref.setProgram(prog);
+    auto mi = makeSimbodyIntegrator(mb, solver("rk-merson", 1e-7));
+    auto ri = makeSundialsIntegrator(ref, solver("bdf", 1e-8));
+    auto rm = simulate(mb, *mi, StateVector::Zero(), 6.0, 0.05);
+    auto rr = simulate(ref, *ri, StateVector::Zero(), 6.0, 0.05);
+    ASSERT_EQ(rm->rec.t.size(), rr->rec.t.size());
+    double worst = 0;
+    for (std::size_t k = 0; k < rm->rec.t.size(); ++k) {
+        if (rm->rec.t[k] < 1.0) continue;
+        for (int s : {st::q1, st::q3})
+            worst = std::max(worst, std::abs(rm->rec.y[k][s] - rr->rec.y[k][s]));
+    }
+    const StateVector& a = rm->result.finalState;
+    const StateVector& b = rr->result.finalState;
+    std::printf("ramped run at 6 s: q1 %.4f / %.4f mm, q3 %.4f / %.4f mm (multibody / reference); "
+                "largest wheelset difference after 1 s %.4f mm\n",
+                a[st::q1] * 1e3, b[st::q1] * 1e3, a[st::q3] * 1e3, b[st::q3] * 1e3, worst * 1e3);
+    EXPECT_LT(worst, 0.5e-3);
+}
