@@ -131,7 +131,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     c.onlyKeys(root, "",
                {"name", "description", "model", "parameters", "table", "track", "speed_mps",
                 "end_time_s", "output_step_s", "initial", "ramps", "solver", "model_file",
-                "analysis", "table_interpolation"});
+                "analysis", "table_interpolation", "simbody_solver"});
     Scenario s;
     s.source = path;
     s.name = std::filesystem::path(path).stem().string();
@@ -254,32 +254,37 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
                        " deg by end_time_s; it must stay within +-10 deg");
         }
     }
-    if (const YAML::Node solver = root["solver"]) {
-        c.onlyKeys(solver, "solver", {"name", "rtol", "atol", "max_step_s", "max_steps"});
-        if (solver["name"]) s.solver.name = c.text(solver["name"], "solver.name");
+    auto readSolver = [&](const YAML::Node& solver, const std::string& key, SolverSettings& out) {
+        c.onlyKeys(solver, key, {"name", "rtol", "atol", "max_step_s", "max_steps"});
+        if (solver["name"]) out.name = c.text(solver["name"], key + ".name");
         if (solver["rtol"]) {
-            s.solver.rtol = c.number(solver["rtol"], "solver.rtol");
-            if (!(s.solver.rtol >= 1e-14 && s.solver.rtol <= 1e-2)) {
-                c.fail(solver["rtol"], "solver.rtol", "relative tolerance must lie in [1e-14, 1e-2]");
+            out.rtol = c.number(solver["rtol"], key + ".rtol");
+            if (!(out.rtol >= 1e-14 && out.rtol <= 1e-2)) {
+                c.fail(solver["rtol"], key + ".rtol", "relative tolerance must lie in [1e-14, 1e-2]");
             }
         }
         if (solver["atol"]) {
-            s.solver.atol = c.number(solver["atol"], "solver.atol");
-            if (!(s.solver.atol > 0 && s.solver.atol <= 1e-2)) {
-                c.fail(solver["atol"], "solver.atol", "absolute tolerance must lie in (0, 1e-2]");
+            out.atol = c.number(solver["atol"], key + ".atol");
+            if (!(out.atol > 0 && out.atol <= 1e-2)) {
+                c.fail(solver["atol"], key + ".atol", "absolute tolerance must lie in (0, 1e-2]");
             }
         }
         if (solver["max_step_s"]) {
-            s.solver.maxStep_s = c.number(solver["max_step_s"], "solver.max_step_s");
-            if (!(s.solver.maxStep_s > 0)) {
-                c.fail(solver["max_step_s"], "solver.max_step_s", "must be positive (s)");
-            }
+            out.maxStep_s = c.number(solver["max_step_s"], key + ".max_step_s");
+            if (!(out.maxStep_s > 0)) c.fail(solver["max_step_s"], key + ".max_step_s", "must be positive (s)");
         }
         if (solver["max_steps"]) {
-            const double m = c.number(solver["max_steps"], "solver.max_steps");
-            if (!(m >= 1)) c.fail(solver["max_steps"], "solver.max_steps", "must be >= 1");
-            s.solver.maxSteps = static_cast<long>(m);
+            const double m = c.number(solver["max_steps"], key + ".max_steps");
+            if (!(m >= 1)) c.fail(solver["max_steps"], key + ".max_steps", "must be >= 1");
+            out.maxSteps = static_cast<long>(m);
         }
+    };
+    if (const YAML::Node solver = root["solver"]) readSolver(solver, "solver", s.solver);
+    if (const YAML::Node solver = root["simbody_solver"]) {
+        s.simbodySolver = SolverSettings{};
+        s.simbodySolver->name = "rk-merson";
+        s.simbodySolver->rtol = 1e-6;
+        readSolver(solver, "simbody_solver", *s.simbodySolver);
     }
     if (const YAML::Node an = root["analysis"]) {
         c.onlyKeys(an, "analysis",

@@ -7,7 +7,7 @@
 /// ```yaml
 /// name: straight-130            # free text, used in run.json
 /// description: ...
-/// model: reference              # reference | simbody
+/// model: simbody                # simbody (default) | reference
 /// parameters: report            # report | corrected | path to a parameter YAML
 /// table: report-equivalent      # a table name in data/tables or a path
 /// table_interpolation: linear   # linear (the report's find_rsgeodata) | cubic (natural spline)
@@ -20,7 +20,9 @@
 /// ramps: {speed_mps: {rate: -0.5}, radius_m: {rate: -20}, superelevation_deg: {rate: 0.2}}
 /// solver: {name: sdirk, rtol: 1.0e-8, atol: 1.0e-10, max_step_s: 0.01}
 /// #   reference model: bdf (CVODE, default) | sdirk (ARKODE SDIRK4, as the report) | esdirk;
-/// #   simbody: rk-merson (default) | cpodes | ...
+/// #   simbody: rk-merson (default) | rk3 | rk2 | semi-explicit-euler2
+/// simbody_solver: {name: rk-merson, rtol: 1.0e-6}   # used instead of `solver` by the simbody
+/// #   model, so that one scenario holds the settings of both (e.g. for `bogie compare`)
 /// model_file: models/cooperrider.urdf   # multibody model only
 /// analysis:                     # settings of the stability analyses (all optional)
 ///   speeds_mps: "20:1:200"      # eigenvalue scan range start:step:end [m/s]
@@ -72,7 +74,7 @@ struct Scenario {
     std::string source;        ///< file it came from
     std::string name;
     std::string description;
-    std::string model = "reference";
+    std::string model = "simbody";   ///< the default model (design card); `reference` for the report's equations
     std::string parameters = "report";
     std::string table = "report-equivalent";
     std::string tableInterpolation = "linear";   ///< linear | cubic
@@ -88,6 +90,7 @@ struct Scenario {
     std::string initialFrom;                       ///< state file, "" for zeros
     std::map<std::string, double> initialOverrides;  ///< by state name
     SolverSettings solver;
+    std::optional<SolverSettings> simbodySolver;   ///< `simbody_solver`, for the simbody model
     AnalysisSettings analysis;
 
     /// The operating program (t = 0 values and rates) in SI.

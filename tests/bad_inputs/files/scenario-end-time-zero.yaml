@@ -1,2 +1,3 @@
 speed_mps: 40
 end_time_s: 0
+model: reference

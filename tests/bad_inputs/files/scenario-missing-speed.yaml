@@ -1,1 +1,2 @@
 end_time_s: 1
+model: reference

@@ -1,3 +1,4 @@
 speed_mps: 40
 end_time_s: 0.01
 parameters: params-unknown-key.yaml
+model: reference

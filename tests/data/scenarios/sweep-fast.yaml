@@ -7,3 +7,4 @@ output_step_s: 0.005
 ramps: {speed_mps: {rate: -5}}
 solver: {name: bdf, rtol: 1.0e-6, atol: 1.0e-8}
 analysis: {speeds_mps: "20:10:150", settle_s: 1, window_s: 0.5, min_speed_mps: 20}
+model: reference
