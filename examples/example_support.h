@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bogie/io/result_writer.h"
+#include "bogie/models/multibody_model.h"
 #include "bogie/scenario/scenario.h"
 
 namespace example {
@@ -28,6 +29,7 @@ struct Args {
 };
 
 inline Args parseArgs(int argc, char** argv, double defaultEnd, const std::string& defaultOut) {
+    bogie::registerMultibodyModel();  // makes model "simbody" available to buildModel()
     Args a{defaultEnd, defaultOut};
     if (argc > 1) a.endTime_s = std::atof(argv[1]);
     if (argc > 2) a.outDir = argv[2];
@@ -47,7 +49,12 @@ inline bogie::Scenario scenario(double speed_mps, double radius_m, double supere
     if (radius_m > 0) s.radius_m = radius_m;
     s.superelevation_deg = superelevation_deg;
     s.endTime_s = endTime_s;
+    s.model = "reference";
     s.solver.name = "";
+    // The multibody model's own integrator settings (used with MODEL = simbody).
+    s.simbodySolver = bogie::SolverSettings{};
+    s.simbodySolver->name = "rk-merson";
+    s.simbodySolver->rtol = 1e-6;
     return s;
 }
 

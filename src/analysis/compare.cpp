@@ -52,6 +52,47 @@ private:
     SimulationObserver& m_b;
 };
 
+// Linear critical speed of a hybrid Jacobian: the multibody model's, with the rows of `rows`
+// (state-derivative equations) taken from the reference model, both at their own equilibria.
+// Bisection between lo and hi on the sign of the least-damped hunting real part.
+struct GapModels {
+    ModelSetup* ref;
+    ModelSetup* mb;
+    OperatingPoint base;
+    HuntingBand band;
+    StateVector seedRef = StateVector::Zero(), seedMb = StateVector::Zero();
+};
+
+double hybridRealPart(GapModels& g, double v, const std::vector<int>& rows) {
+    OperatingProgram p;
+    p.start = g.base;
+    p.start.speed_mps = v;
+    g.ref->model->setProgram(p);
+    g.mb->model->setProgram(p);
+    const EquilibriumResult er = findEquilibrium(*g.ref->model, 0, g.seedRef);
+    const EquilibriumResult em = findEquilibrium(*g.mb->model, 0, g.seedMb);
+    const Jacobian Jr = finiteDifferenceJacobian(*g.ref->model, 0, er.y);
+    Jacobian J = finiteDifferenceJacobian(*g.mb->model, 0, em.y);
+    for (int r : rows) J.row(r) = Jr.row(r);
+    const auto m = leastDampedHunting(computeModes(J, g.band));
+    return m ? m->lambda.real() : -1e300;
+}
+
+double hybridCriticalSpeed(GapModels& g, const std::vector<int>& rows, double lo, double hi) {
+    double fLo = hybridRealPart(g, lo, rows), fHi = hybridRealPart(g, hi, rows);
+    // Widen the bracket if needed (the hybrid may cross outside the models' range).
+    for (int k = 0; k < 6 && !(fLo < 0 && fHi >= 0); ++k) {
+        if (fLo >= 0) lo -= 5, fLo = hybridRealPart(g, lo, rows);
+        if (fHi < 0) hi += 5, fHi = hybridRealPart(g, hi, rows);
+    }
+    if (!(fLo < 0 && fHi >= 0)) return std::nan("");
+    while (hi - lo > 0.01) {
+        const double mid = 0.5 * (lo + hi);
+        (hybridRealPart(g, mid, rows) >= 0 ? hi : lo) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 ComparisonResult compareModels(const CompareSettings& cs) {
@@ -244,9 +285,58 @@ ComparisonResult compareModels(const CompareSettings& cs) {
                                 " m/s (difference " +
                                 fmt("%+.2f", res.linearMb_mps - res.linearRef_mps) + " m/s)");
         }
-        md << "\nWhere the two differ, docs/multibody-model.md names the terms and their measured "
-              "effect (e.g. the contact roll moment r (F_y + N_y) that the report's wheelset roll "
-              "equations leave out).\n";
+        md << "\n";
+        if (res.linearRefFound && res.linearMbFound) {
+            // Which equations make the gap: switch groups of equations (rows of the linearised
+            // system) of the multibody model to the report's and find the critical speed again.
+            ModelSetup mr = buildModel(s, "reference");
+            ModelSetup mm = buildModel(s, "simbody");
+            GapModels g{&mr, &mm, s.program().start,
+                        HuntingBand{s.analysis.bandMin_Hz, s.analysis.bandMax_Hz}};
+            const struct {
+                const char* name;
+                std::vector<int> rows;
+            } groups[] = {
+                {"wheelset lateral (q1, q3)", {st::q1_dot, st::q3_dot}},
+                {"wheelset yaw (q2, q4)", {st::q2_dot, st::q4_dot}},
+                {"frame lateral and yaw (q5, q6)", {st::q5_dot, st::q6_dot}},
+                {"frame roll (q7)", {st::q7_dot}},
+                {"car body roll (q8)", {st::q8_dot}},
+                {"vertical and pitch (q9, q10, q13, q14)",
+                 {st::q9_dot, st::q10_dot, st::q13_dot, st::q14_dot}},
+                {"wheelset roll (q11, q12)", {st::q11_dot, st::q12_dot}},
+                {"wheelset spin (beta_f, beta_r)", {st::beta_f, st::beta_r}},
+            };
+            const double lo = std::min(res.linearRef_mps, res.linearMb_mps) - 3;
+            const double hi = std::max(res.linearRef_mps, res.linearMb_mps) + 3;
+            const double all = hybridCriticalSpeed(g, {}, lo, hi);
+            md << "### Where the gap comes from\n\nThe multibody model's linearised equations, "
+                  "with one group of equations (rows of the Jacobian at the equilibrium) replaced "
+                  "by the report's, and the linear critical speed found again (bisection to "
+                  "0.01 m/s). The shift shows how much of the gap that group's terms cause; "
+                  "docs/multibody-model.md names the terms.\n\n"
+               << "| equations taken from the report | linear critical speed [m/s] | shift "
+                  "[m/s] |\n|---|---|---|\n"
+               << "| none (multibody) | " << fmt("%.2f", all) << " | |\n";
+            CsvWriter gap(cs.outDir + "/gap_analysis.csv",
+                          {"group", "linear_critical_speed_mps", "shift_mps"});
+            std::vector<int> allRows;
+            int gi = 0;
+            for (const auto& gr : groups) {
+                const double v = hybridCriticalSpeed(g, gr.rows, lo, hi);
+                md << "| " << gr.name << " | " << fmt("%.2f", v) << " | " << fmt("%+.2f", v - all)
+                   << " |\n";
+                gap.addRow({static_cast<double>(gi++), v, v - all});
+                allRows.insert(allRows.end(), gr.rows.begin(), gr.rows.end());
+                if (std::abs(v - all) >= 0.1) {
+                    res.lines.push_back("gap: the report's " + std::string(gr.name) +
+                                        " equations move the multibody critical speed by " +
+                                        fmt("%+.2f", v - all) + " m/s");
+                }
+            }
+            md << "| all (= reference) | " << fmt("%.2f", hybridCriticalSpeed(g, allRows, lo, hi))
+               << " | |\n\n(`gap_analysis.csv`: group index in the order of this table.)\n";
+        }
     }
     writeFileAtomically(cs.outDir + "/report.md", md.str());
     res.lines.push_back("report: " + cs.outDir + "/report.md");
