@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs one or all of them.
 #   scripts/fuzz.sh [TARGET|all] [SECONDS=600]
-# Targets: fuzz_rsgeo fuzz_scenario fuzz_parameters fuzz_state_file fuzz_profile.
+# Targets: fuzz_rsgeo fuzz_scenario fuzz_parameters fuzz_state_file fuzz_profile fuzz_model_file.
 # Seed corpora come from the real files in data/, models/, examples/, tests/ and ../shared/reference;
 # the corpus grows in build-fuzz/corpus/TARGET, findings land in build-fuzz/findings/TARGET
 # (crash-*, leak-*, timeout-*). Each finding becomes a regression file under tests/fuzz_regressions/.
@@ -15,7 +15,7 @@ for p in clang libclang-rt-14-dev; do
 done
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DBOGIE_FUZZ=ON \
   -DBOGIE_BUILD_TESTS=OFF -DBOGIE_BUILD_BENCHMARKS=OFF >/dev/null
-targets="fuzz_rsgeo fuzz_scenario fuzz_parameters fuzz_state_file fuzz_profile"
+targets="fuzz_rsgeo fuzz_scenario fuzz_parameters fuzz_state_file fuzz_profile fuzz_model_file"
 [ "$target" = all ] || targets=$target
 cmake --build build-fuzz -j2 --target $targets
 seed() {  # TARGET DIR: copy the real files of this parser's kind as seeds
@@ -26,6 +26,7 @@ seed() {  # TARGET DIR: copy the real files of this parser's kind as seeds
     fuzz_scenario) cp examples/scenarios/*.yaml tests/data/scenarios/*.yaml tests/bad_inputs/files/scenario-*.yaml "$d"/ ;;
     fuzz_parameters) cp data/parameters/*.yaml tests/bad_inputs/files/params-*.yaml "$d"/ ;;
     fuzz_state_file) cp tests/data/*.csv tests/bad_inputs/files/state-*.csv "$d"/ ;;
+    fuzz_model_file) cp models/*.urdf tests/multibody/data/*.urdf "$d"/ 2>/dev/null || cp models/*.urdf "$d"/ ;;
     fuzz_profile)
       i=0
       for f in tests/data/profiles/*.prw tests/data/profiles/*.prr tests/data/profiles/*.ban \
