@@ -58,21 +58,6 @@ inline bogie::Scenario scenario(double speed_mps, double radius_m, double supere
     return s;
 }
 
-/// Sends every output to the result writer and to an in-memory recorder.
-class Tee : public bogie::SimulationObserver {
-public:
-    Tee(bogie::SimulationObserver& a, bogie::SimulationObserver& b) : m_a(a), m_b(b) {}
-    void onOutput(double t, const bogie::StateVector& y, const bogie::ContactOutput& c,
-                  const std::vector<std::pair<std::string, double>>& e) override {
-        m_a.onOutput(t, y, c, e);
-        m_b.onOutput(t, y, c, e);
-    }
-
-private:
-    bogie::SimulationObserver& m_a;
-    bogie::SimulationObserver& m_b;
-};
-
 /// Simulates into dir (states.csv, contact.csv, final_state.csv, run.json, PNG figures); the
 /// trajectory is also kept in `rec`. Notes of the plots (FFT frequencies) are printed.
 inline bogie::SimulationResult simulateInto(const bogie::Scenario& s, const std::string& model,
@@ -80,7 +65,7 @@ inline bogie::SimulationResult simulateInto(const bogie::Scenario& s, const std:
                                             bogie::TrajectoryRecorder& rec) {
     bogie::ModelSetup m = bogie::buildModel(s, model);
     bogie::ResultWriter writer(dir, m.extraColumns);
-    Tee tee(writer, rec);
+    bogie::TeeObserver tee(writer, rec);
     const bogie::SimulationResult r = bogie::runSimulation(*m.model, *m.integrator, 0.0, y0,
                                                            s.endTime_s, s.outputStep_s, &tee);
     writer.finish(r, nlohmann::json{{"example", dir}, {"model", m.model->name()}});

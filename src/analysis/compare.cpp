@@ -38,20 +38,6 @@ std::string unitOf(int i) {
     return std::string(length ? "m" : "rad") + (rate ? "/s" : "");
 }
 
-class Tee : public SimulationObserver {
-public:
-    Tee(SimulationObserver& a, SimulationObserver& b) : m_a(a), m_b(b) {}
-    void onOutput(double t, const StateVector& y, const ContactOutput& c,
-                  const std::vector<std::pair<std::string, double>>& e) override {
-        m_a.onOutput(t, y, c, e);
-        m_b.onOutput(t, y, c, e);
-    }
-
-private:
-    SimulationObserver& m_a;
-    SimulationObserver& m_b;
-};
-
 // Linear critical speed of a hybrid Jacobian: the multibody model's, with the rows of `rows`
 // (state-derivative equations) taken from the reference model, both at their own equilibria.
 // Bisection between lo and hi on the sign of the least-damped hunting real part.
@@ -114,7 +100,7 @@ ComparisonResult compareModels(const CompareSettings& cs) {
             ModelSetup m = buildModel(s, kModels[k]);
             const StateVector y0 = initialState(s);
             ResultWriter writer(cs.outDir + "/" + kModels[k], m.extraColumns);
-            Tee tee(writer, rec[k]);
+            TeeObserver tee(writer, rec[k]);
             const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s,
                                                      s.outputStep_s, &tee);
             writer.finish(r, nlohmann::json{{"model", kModels[k]}, {"scenario", s.source}});

@@ -73,20 +73,6 @@ private:
     StateVector m_last = StateVector::Zero();
 };
 
-class TeeObserver : public SimulationObserver {
-public:
-    TeeObserver(SimulationObserver& a, SimulationObserver& b) : m_a(a), m_b(b) {}
-    void onOutput(double t, const StateVector& y, const ContactOutput& c,
-                  const std::vector<std::pair<std::string, double>>& e) override {
-        m_a.onOutput(t, y, c, e);
-        m_b.onOutput(t, y, c, e);
-    }
-
-private:
-    SimulationObserver& m_a;
-    SimulationObserver& m_b;
-};
-
 int runSimulate(const SimulateOptions& o) {
     const Scenario s = loadScenario(o.scenario, o.sets);
     ModelSetup m = buildModel(s, o.model);

@@ -1,6 +1,10 @@
 #include "bogie/models/bogie_model.h"
 
+#include <cmath>
 #include <limits>
+#include <sstream>
+
+#include "bogie/common/errors.h"
 
 namespace bogie {
 
@@ -40,6 +44,24 @@ const std::array<int, kNumStates>& outputOrder() {
         return o;
     }();
     return order;
+}
+
+void checkWheelsetsInTable(double t, const StateVector& y, double limit) {
+    const struct {
+        int index;
+        const char* name;
+    } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
+    for (const auto& w : ws) {
+        if (!(std::abs(y[w.index]) < limit)) {
+            std::ostringstream m;
+            m << "derailment: " << w.name << " wheelset lateral displacement "
+              << y[w.index] * 1e3 << " mm reached the contact table limit +-" << limit * 1e3
+              << " mm";
+            DerailmentError e(y[w.index], limit, m.str());
+            e.setContext(t, w.name);
+            throw e;
+        }
+    }
 }
 
 OperatingPoint OperatingProgram::at(double t) const {

@@ -48,6 +48,21 @@ SimulationResult runSimulation(BogieModel& model, TimeIntegrator& integrator, do
                                SimulationObserver* observer,
                                const ProgressCallback& progress = nullptr);
 
+/// Sends every output to two observers (e.g. a result writer and an in-memory recorder).
+class TeeObserver : public SimulationObserver {
+public:
+    TeeObserver(SimulationObserver& a, SimulationObserver& b) : m_a(a), m_b(b) {}
+    void onOutput(double t_s, const StateVector& y, const ContactOutput& contacts,
+                  const std::vector<std::pair<std::string, double>>& extras) override {
+        m_a.onOutput(t_s, y, contacts, extras);
+        m_b.onOutput(t_s, y, contacts, extras);
+    }
+
+private:
+    SimulationObserver& m_a;
+    SimulationObserver& m_b;
+};
+
 /// An observer that keeps every output in memory (tests, analyses).
 class TrajectoryRecorder : public SimulationObserver {
 public:

@@ -77,6 +77,10 @@ struct WheelContactOutput {
 /// [wheelset 0 = front, 1 = rear][side 0 = left, 1 = right]
 using ContactOutput = std::array<std::array<WheelContactOutput, 2>, 2>;
 
+/// Throws DerailmentError (with the time and "front"/"rear") if a wheelset's lateral displacement
+/// q1 or q3 has reached the limit |y| >= limit_m (the contact table's reach).
+void checkWheelsetsInTable(double t_s, const StateVector& y, double limit_m);
+
 class BogieModel {
 public:
     virtual ~BogieModel() = default;

@@ -626,29 +626,10 @@ double MultibodyModel::derailmentLimit_m() const {
                            : std::numeric_limits<double>::infinity();
 }
 
-namespace {
-void checkStateDerailment(double t, const StateVector& y, double limit) {
-    const struct {
-        int index;
-        const char* name;
-    } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
-    for (const auto& w : ws) {
-        if (!(std::abs(y[w.index]) < limit)) {
-            std::ostringstream msg;
-            msg << "derailment: " << w.name << " wheelset lateral displacement "
-                << y[w.index] * 1e3 << " mm reached the contact table limit +-" << limit * 1e3
-                << " mm";
-            DerailmentError e(y[w.index], limit, msg.str());
-            e.setContext(t, w.name);
-            throw e;
-        }
-    }
-}
-}  // namespace
 
 void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
     if (m->shared.table && (m->contactIndex[0] || m->contactIndex[1]))
-        checkStateDerailment(t, y, derailmentLimit_m());
+        checkWheelsetsInTable(t, y, derailmentLimit_m());
     m->setState(t, y, true);
     m->system->realize(m->state, SimTK::Stage::Acceleration);
     m->readDerivatives(ydot);
@@ -656,7 +637,7 @@ void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
 
 ContactOutput MultibodyModel::contacts(double t, const StateVector& y) {
     if (m->shared.table && (m->contactIndex[0] || m->contactIndex[1]))
-        checkStateDerailment(t, y, derailmentLimit_m());
+        checkWheelsetsInTable(t, y, derailmentLimit_m());
     m->setState(t, y, true);
     m->system->realize(m->state, SimTK::Stage::Dynamics);
     return m->shared.lastContacts;

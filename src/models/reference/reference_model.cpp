@@ -27,24 +27,6 @@ namespace {
 constexpr int LEFT = 0;
 constexpr int RIGHT = 1;
 
-void checkDerailment(double t, const StateVector& y, double limit) {
-    const struct {
-        int index;
-        const char* name;
-    } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
-    for (const auto& w : ws) {
-        if (!(std::abs(y[w.index]) < limit)) {
-            std::ostringstream m;
-            m << "derailment: " << w.name << " wheelset lateral displacement "
-              << y[w.index] * 1e3 << " mm reached the contact table limit +-" << limit * 1e3
-              << " mm";
-            DerailmentError e(y[w.index], limit, m.str());
-            e.setContext(t, w.name);
-            throw e;
-        }
-    }
-}
-
 }  // namespace
 
 void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVector& y,
@@ -150,7 +132,7 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
 }
 
 ContactOutput ReferenceModel::contacts(double t, const StateVector& y) {
-    checkDerailment(t, y, m_table->wheelsetLimit_m());
+    checkWheelsetsInTable(t, y, m_table->wheelsetLimit_m());
     const OperatingPoint op = m_program.at(t);
     ContactOutput c;
     findContactForces(op, y, 0, c);
