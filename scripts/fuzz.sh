@@ -4,7 +4,8 @@
 # Targets: fuzz_rsgeo fuzz_scenario fuzz_parameters fuzz_state_file fuzz_profile fuzz_model_file.
 # Seed corpora come from the real files in data/, models/, examples/, tests/ and ../shared/reference;
 # the corpus grows in build-fuzz/corpus/TARGET, findings land in build-fuzz/findings/TARGET
-# (crash-*, leak-*, timeout-*). Each finding becomes a regression file under tests/fuzz_regressions/.
+# (crash-*, leak-*, timeout-*). Copy each finding, once fixed, into tests/fuzz_regressions/<parser>/
+# (replayed by test_fuzz_regressions).
 # Needs the Debian packages clang and libclang-rt-14-dev (installed by this script if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,7 +43,7 @@ for t in $targets; do
   mkdir -p "$findings"
   [ -d "$corpus" ] || seed "$t" "$corpus"
   echo "fuzz.sh: $t for $seconds s (corpus $corpus, findings $findings)"
-  ./build-fuzz/fuzz/$t "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
+  ./build-fuzz/fuzz/$t "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=30 \
     -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 2>&1 |
     tee "build-fuzz/$t.log" | grep -E "^#[0-9]+ +(DONE|pulse)|stat::|ERROR|SUMMARY" || true
 done

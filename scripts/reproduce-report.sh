@@ -17,7 +17,7 @@ done
 b=./build/bogie
 o=out/report
 m="--model $model -q"
-run() { echo "== $*" >&2; "$@"; }
+run() { echo "== $*" >&2; "$@" || echo "(exit status $? -- see the message above; continuing)" >&2; }
 mkdir -p $o
 run $b simulate examples/scenarios/straight.yaml $m --set speed_mps=40 --out $o/fig5-01-02 && $b plot $o/fig5-01-02
 run $b simulate examples/scenarios/straight.yaml $m --out $o/fig5-03-08 && $b plot $o/fig5-03-08

@@ -60,8 +60,23 @@ double parameterValue(const BogieParameters& p, const std::string& key) {
     throw InputError("unknown parameter '" + key + "'");
 }
 
+namespace {
+BogieParameters loadParametersUnchecked(const std::string& path);
+}
+
 BogieParameters loadParameters(const std::string& nameOrPath) {
     const std::string path = resolveParameterPath(nameOrPath);
+    try {
+        return loadParametersUnchecked(path);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                         "malformed value: " + e.msg +
+                             " (a parameter set is a mapping of plain keys to numbers)");
+    }
+}
+
+namespace {
+BogieParameters loadParametersUnchecked(const std::string& path) {
     YAML::Node root;
     try {
         root = YAML::LoadFile(path);
@@ -121,5 +136,7 @@ BogieParameters loadParameters(const std::string& nameOrPath) {
     }
     return p;
 }
+
+}  // namespace
 
 }  // namespace bogie

@@ -109,7 +109,24 @@ OperatingProgram Scenario::program() const {
     return p;
 }
 
+namespace {
+Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::string>& overrides);
+}
+
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+    // Any yaml-cpp conversion error left (a non-scalar key, a map where text is expected) is a user
+    // error in the file too: report it with its line instead of letting it escape.
+    try {
+        return loadScenarioUnchecked(path, overrides);
+    } catch (const YAML::Exception& e) {
+        throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                         "malformed value: " + e.msg +
+                             " (keys must be plain names, values numbers or text as documented)");
+    }
+}
+
+namespace {
+Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::string>& overrides) {
     Ctx c{path, {}};
     YAML::Node root;
     {
@@ -339,6 +356,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
     return s;
 }
+}  // namespace
 
 std::vector<double> parseRange(const std::string& text, const std::string& what) {
     std::vector<double> parts;

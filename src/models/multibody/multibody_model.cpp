@@ -673,7 +673,7 @@ std::vector<std::string> MultibodyModel::extraColumns() const {
     return c;
 }
 
-Eigen::Matrix<double, 16, 1> MultibodyModel::generalizedForces(double t, const StateVector& y) {
+::Eigen::Matrix<double, 16, 1> MultibodyModel::generalizedForces(double t, const StateVector& y) {
     using namespace SimTK;
     m->setState(t, y, true);
     m->system->realize(m->state, Stage::Acceleration);
@@ -688,7 +688,7 @@ Eigen::Matrix<double, 16, 1> MultibodyModel::generalizedForces(double t, const S
     }
     Vector residual;
     m->matter->calcResidualForceIgnoringConstraints(m->state, mobF, bodyF, knownUdot, residual);
-    Eigen::Matrix<double, 16, 1> Q = Eigen::Matrix<double, 16, 1>::Zero();
+    ::Eigen::Matrix<double, 16, 1> Q = ::Eigen::Matrix<double, 16, 1>::Zero();
     for (const auto& c : m->coords) {
         const int k = c.isBeta ? 14 + (c.stateIndex - st::beta_f) : c.stateIndex / 2;
         Q[k] = -residual[c.ui];
@@ -696,13 +696,13 @@ Eigen::Matrix<double, 16, 1> MultibodyModel::generalizedForces(double t, const S
     return Q;
 }
 
-Eigen::Matrix<double, 16, 1> MultibodyModel::massDiagonal(double t, const StateVector& y) {
+::Eigen::Matrix<double, 16, 1> MultibodyModel::massDiagonal(double t, const StateVector& y) {
     using namespace SimTK;
     m->setState(t, y, true);
     m->system->realize(m->state, Stage::Position);
     Matrix M;
     m->matter->calcM(m->state, M);
-    Eigen::Matrix<double, 16, 1> d = Eigen::Matrix<double, 16, 1>::Zero();
+    ::Eigen::Matrix<double, 16, 1> d = ::Eigen::Matrix<double, 16, 1>::Zero();
     for (const auto& c : m->coords) {
         const int k = c.isBeta ? 14 + (c.stateIndex - st::beta_f) : c.stateIndex / 2;
         d[k] = M(c.ui, c.ui);
