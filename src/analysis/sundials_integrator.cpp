@@ -47,6 +47,9 @@ int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
     } catch (const DerailmentError& e) {
         d->derailment = e;
         return 1;  // recoverable: a trial step may overshoot; persistent failure is derailment
+    } catch (const SolverError& e) {
+        d->otherError = e.what();
+        return 1;  // recoverable (NaN in a trial stage); persistent failure ends the run
     } catch (const std::exception& e) {
         d->otherError = e.what();
         return -1;
@@ -66,6 +69,25 @@ std::string describeState(const StateVector& y) {
     }
     s << "largest state " << stateName(worst) << " = " << y[worst];
     return s.str();
+}
+
+std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
+    const bool tooMuchWork = cvode ? flag == CV_TOO_MUCH_WORK : flag == ARK_TOO_MUCH_WORK;
+    const bool rhsFailed = cvode ? (flag == CV_REPTD_RHSFUNC_ERR || flag == CV_RHSFUNC_FAIL ||
+                                    flag == CV_UNREC_RHSFUNC_ERR)
+                                 : (flag == ARK_REPTD_RHSFUNC_ERR || flag == ARK_RHSFUNC_FAIL ||
+                                    flag == ARK_UNREC_RHSFUNC_ERR);
+    if (tooMuchWork) {
+        return "solver.max_steps (" + std::to_string(s.maxSteps) +
+               ") steps were not enough to reach the next output; raise solver.max_steps, or loosen "
+               "solver.rtol if the motion is very stiff";
+    }
+    if (rhsFailed) {
+        return "the right-hand side gave NaN/inf (or left the contact table) at every step the "
+               "solver tried: the state went bad; check the initial state and the parameters";
+    }
+    return "the state ran away (derailment in progress, wheel lift) or the tolerances are too "
+           "tight for the step-size control; try solver.rtol 1e-6";
 }
 
 class SundialsIntegrator : public TimeIntegrator {
@@ -147,8 +169,7 @@ public:
               << "); " << describeState(y)
               << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
               << (m_data.solverMessage.empty() ? "" : "; " + m_data.solverMessage)
-              << ". Likely cause: the state ran away (derailment in progress, wheel lift) or the "
-                 "tolerances are too tight; try solver.rtol 1e-6 or solver.name bdf";
+              << ". Likely cause: " << likelyCause(flag, m_kind == Kind::Bdf, m_settings);
             throw SolverError(m.str());
         }
         m_data.derailment.reset();

@@ -52,6 +52,13 @@ void checkWheelsetsInTable(double t, const StateVector& y, double limit) {
         const char* name;
     } ws[] = {{st::q1, "front"}, {st::q3, "rear"}};
     for (const auto& w : ws) {
+        if (!std::isfinite(y[w.index])) {
+            std::ostringstream m;
+            m << "the state is not finite at t = " << t << " s (" << w.name
+              << " wheelset lateral displacement " << y[w.index]
+              << "): the solution went bad; check the initial state and the parameters";
+            throw SolverError(m.str());
+        }
         if (!(std::abs(y[w.index]) < limit)) {
             std::ostringstream m;
             m << "derailment: " << w.name << " wheelset lateral displacement "

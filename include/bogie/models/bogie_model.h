@@ -78,7 +78,8 @@ struct WheelContactOutput {
 using ContactOutput = std::array<std::array<WheelContactOutput, 2>, 2>;
 
 /// Throws DerailmentError (with the time and "front"/"rear") if a wheelset's lateral displacement
-/// q1 or q3 has reached the limit |y| >= limit_m (the contact table's reach).
+/// q1 or q3 has reached the limit |y| >= limit_m (the contact table's reach); SolverError if it is
+/// not finite (the solution went bad).
 void checkWheelsetsInTable(double t_s, const StateVector& y, double limit_m);
 
 class BogieModel {
