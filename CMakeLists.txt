@@ -45,6 +45,12 @@ endif()
 if(BOGIE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function) when
+  # the sanitizers' instrumentation is optimised (GCC bug 105562 and relatives); GCC's manual warns
+  # that sanitizers can cause such false warnings. Only the sanitizer build drops that one warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(bogie_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(BOGIE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
