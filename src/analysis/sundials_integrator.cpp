@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 
@@ -161,12 +162,14 @@ public:
         const StateVector y = Eigen::Map<const StateVector>(N_VGetArrayPointer(m_y));
         if (flag < 0) {
             if (m_data.derailment) throw *m_data.derailment;
+            // The flag names are malloc'ed by SUNDIALS; the caller frees them.
+            char* flagName = m_kind == Kind::Bdf ? CVodeGetReturnFlagName(flag)
+                                                 : ARKStepGetReturnFlagName(flag);
+            const std::string flagText = flagName ? flagName : "?";
+            std::free(flagName);
             std::ostringstream m;
             m << "solver " << name() << " failed at t = " << tReached << " s (SUNDIALS flag "
-              << flag << ", "
-              << (m_kind == Kind::Bdf ? CVodeGetReturnFlagName(flag)
-                                      : ARKStepGetReturnFlagName(flag))
-              << "); " << describeState(y)
+              << flag << ", " << flagText << "); " << describeState(y)
               << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
               << (m_data.solverMessage.empty() ? "" : "; " + m_data.solverMessage)
               << ". Likely cause: " << likelyCause(flag, m_kind == Kind::Bdf, m_settings);

@@ -40,6 +40,9 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
     return s;
 }
 
+// Shown by GoogleTest instead of the raw bytes of the struct.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
+
 class BadInput : public ::testing::TestWithParam<Case> {};
 
 }  // namespace
