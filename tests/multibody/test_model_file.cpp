@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -217,4 +218,25 @@ TEST(MultibodyModelFile, MasslessTerminalLinkIsAnError) {
         "<link name=\"frame_lat\"/><joint name=\"dangling\" type=\"fixed\"><parent link=\"frame\"/>"
         "<child link=\"tip\"/></joint><link name=\"tip\"/>"));
     EXPECT_THAT(e, HasSubstr("<link name=\"tip\">: a massless link must not be terminal"));
+}
+
+// Findings of the model-file fuzzer (fuzz/fuzz_model_file.cpp), fixed: malformed or out-of-range
+// numbers and unbounded nesting in ${...} are model-file errors, never library exceptions or a
+// stack overflow.
+TEST(MultibodyModelFile, FuzzFindingsAreInputErrors) {
+    const BogieParameters& p = reportParameters();
+    EXPECT_THROW(evaluateModelExpression(".", p), InputError);        // std::stod threw here
+    EXPECT_THROW(evaluateModelExpression("1e999", p), InputError);    // out of range
+    EXPECT_THROW(evaluateModelExpression(std::string(100000, '-') + "1", p), InputError);
+    EXPECT_THROW(evaluateModelExpression(std::string(100000, '(') + "1", p), InputError);
+    EXPECT_DOUBLE_EQ(evaluateModelExpression("--1", p), 1.0);
+    for (const auto& e :
+         std::filesystem::directory_iterator(BOGIE_TEST_DIR "/fuzz_regressions/model_file")) {
+        try {
+            MultibodyModel m(e.path().string(), reportParameters(), reportTable());
+        } catch (const InputError&) {
+        } catch (const std::exception& ex) {
+            ADD_FAILURE() << e.path() << ": " << ex.what();
+        }
+    }
 }

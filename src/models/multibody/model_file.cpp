@@ -12,6 +12,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -83,22 +84,31 @@ private:
         if (m_i >= m_s.size()) fail("ends early");
         const char c = m_s[m_i];
         if (c == '+' || c == '-') {
+            if (++m_depth > 64) fail("signs or parentheses nested more than 64 deep");
             ++m_i;
             const double v = factor();
+            --m_depth;
             return c == '-' ? -v : v;
         }
         if (c == '(') {
+            if (++m_depth > 64) fail("signs or parentheses nested more than 64 deep");
             ++m_i;
             const double v = expr();
+            --m_depth;
             skip();
             if (m_i >= m_s.size() || m_s[m_i] != ')') fail("missing ')'");
             ++m_i;
             return v;
         }
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-            std::size_t used = 0;
-            const double v = std::stod(m_s.substr(m_i), &used);
-            m_i += used;
+            // strtod, not std::stod: "." or "1e999" must be a model-file error, not an exception
+            // of the standard library.
+            const char* begin = m_s.c_str() + m_i;
+            char* end = nullptr;
+            const double v = std::strtod(begin, &end);
+            if (end == begin) fail("malformed number");
+            if (!std::isfinite(v)) fail("number out of range");
+            m_i += static_cast<std::size_t>(end - begin);
             return v;
         }
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
@@ -119,6 +129,7 @@ private:
     const std::string& m_s;
     const BogieParameters& m_p;
     std::size_t m_i = 0;
+    int m_depth = 0;   ///< nesting of parentheses and unary signs (bounded: no stack overflow)
 };
 
 // Collects urdfdom's console_bridge messages so they can go into our error message.
