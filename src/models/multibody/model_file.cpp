@@ -391,6 +391,24 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
                 throw InputError(path, linkLine[name],
                                  "<link name=\"" + name + "\">: mass must be positive (omit "
                                  "<inertial> for a massless intermediate link)");
+            // The principal moments of a rigid body: finite, non-negative, and each at most the
+            // sum of the other two (the triangle inequality; Simbody would throw otherwise).
+            const double I[3] = {k.ixx, k.iyy, k.izz};
+            const double slop = 1e-9 * (std::abs(I[0]) + std::abs(I[1]) + std::abs(I[2]));
+            bool ok = std::isfinite(k.mass_kg) && std::isfinite(k.ixy) && std::isfinite(k.ixz) &&
+                      std::isfinite(k.iyz);
+            for (int a = 0; a < 3; ++a) {
+                ok = ok && std::isfinite(I[a]) && I[a] >= 0 &&
+                     I[a] <= I[(a + 1) % 3] + I[(a + 2) % 3] + slop;
+            }
+            if (!ok) {
+                std::ostringstream msg;
+                msg << "<link name=\"" << name << "\">: inertia ixx=" << k.ixx << " iyy=" << k.iyy
+                    << " izz=" << k.izz << " is not that of a rigid body (each moment must be >= 0 "
+                    << "and at most the sum of the other two; check the values and their units, "
+                    << "kg m^2)";
+                throw InputError(path, linkLine[name], msg.str());
+            }
         }
         m.links[name] = k;
     }
