@@ -401,12 +401,16 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
                 ok = ok && std::isfinite(I[a]) && I[a] >= 0 &&
                      I[a] <= I[(a + 1) % 3] + I[(a + 2) % 3] + slop;
             }
+            // Products of inertia: |2 Iyz| <= Ixx, |2 Ixz| <= Iyy, |2 Ixy| <= Izz.
+            ok = ok && std::abs(2 * k.iyz) <= k.ixx + slop && std::abs(2 * k.ixz) <= k.iyy + slop &&
+                 std::abs(2 * k.ixy) <= k.izz + slop;
             if (!ok) {
                 std::ostringstream msg;
                 msg << "<link name=\"" << name << "\">: inertia ixx=" << k.ixx << " iyy=" << k.iyy
-                    << " izz=" << k.izz << " is not that of a rigid body (each moment must be >= 0 "
-                    << "and at most the sum of the other two; check the values and their units, "
-                    << "kg m^2)";
+                    << " izz=" << k.izz << " ixy=" << k.ixy << " ixz=" << k.ixz << " iyz=" << k.iyz
+                    << " is not that of a rigid body (each moment >= 0 and at most the sum of the "
+                    << "other two, each product at most half the third moment; check the values "
+                    << "and their units, kg m^2)";
                 throw InputError(path, linkLine[name], msg.str());
             }
         }

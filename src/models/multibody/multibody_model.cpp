@@ -604,7 +604,15 @@ MultibodyModel::MultibodyModel(const std::string& modelFile, BogieParameters par
     m->shared.table = std::move(table);
     m->shared.options = options;
     m->file = mbfile::readModelFile(m->path, m->shared.params);
-    m->build(m->file);
+    try {
+        m->build(m->file);
+    } catch (const SimTK::Exception::Base& e) {
+        // Anything Simbody itself rejects (a body or joint it cannot represent) is an error in the
+        // model file: report it as such instead of letting a Simbody exception escape.
+        throw InputError(m->path, 0,
+                         std::string("Simbody rejected the model: ") + e.getMessage() +
+                             " (check the links' <inertial> and the joints)");
+    }
 }
 
 MultibodyModel::~MultibodyModel() = default;
