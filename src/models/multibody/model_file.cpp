@@ -272,9 +272,36 @@ const TrackFrame& ModelFile::chainRoot(const std::string& link) const {
     return trackFrames.front();
 }
 
+namespace {
+// TinyXML 2.6.2 (Debian's libtinyxml, used by urdfdom) trusts UTF-8 lead bytes: a lead byte near
+// the end of the text that announces more continuation bytes than follow makes it read past the
+// terminating NUL (found by fuzz_model_file under ASan). Model files must therefore be valid UTF-8;
+// this is checked before any XML parser sees the text.
+void requireValidUtf8(const std::string& text, const std::string& path) {
+    int line = 1;
+    for (std::size_t i = 0; i < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') ++line;
+        if (c == 0) throw InputError(path, line, "NUL byte in the model file (not a text file?)");
+        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        bool ok = n > 0 && i + n <= text.size();
+        for (std::size_t k = 1; ok && k < n; ++k) {
+            ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+        }
+        if (!ok) {
+            throw InputError(path, line,
+                             "the model file is not valid UTF-8 (byte " + std::to_string(i) +
+                                 "); save it as UTF-8 or plain ASCII");
+        }
+        i += n;
+    }
+}
+}  // namespace
+
 ModelFile parseModelText(const std::string& raw, const std::string& path,
                          const BogieParameters& p) {
     const Ctx c{path};
+    requireValidUtf8(raw, path);
     const std::string text = substituteParameters(raw, p, path);
     TiXmlDocument doc;
     doc.Parse(text.c_str());
