@@ -15,6 +15,21 @@ S1002Value circle(double s, double c, double sign, double radius, double d) {
     v.d2F_1pmm = -sign * radius * radius / (w * w * w);
     return v;
 }
+
+// Polynomial parts: F = sum c[k] s^k, with F' and F'' by Horner's scheme.
+S1002Value polynomial(double s, const double* c, int degree) {
+    double f = 0, df = 0, d2f = 0;
+    for (int k = degree; k >= 0; --k) {
+        d2f = d2f * s + 2 * df;
+        df = df * s + f;
+        f = f * s + c[k];
+    }
+    S1002Value v;
+    v.F_mm = f;
+    v.dF = df;
+    v.d2F_1pmm = d2f;
+    return v;
+}
 }  // namespace
 
 S1002Value s1002(double s) {
@@ -28,31 +43,13 @@ S1002Value s1002(double s) {
         static const double c[9] = {0.0,          -3.358537058e-02, 1.565681624e-03,
                                     -2.810427944e-05, 5.844240864e-08, -1.562379023e-08,
                                     5.309217349e-15,  -5.957839843e-12, 2.646656573e-13};
-        double f = 0, df = 0, d2f = 0;
-        for (int k = 8; k >= 0; --k) {
-            d2f = d2f * s + 2 * df;
-            df = df * s + f;
-            f = f * s + c[k];
-        }
-        v.F_mm = f;
-        v.dF = df;
-        v.d2F_1pmm = d2f;
-        return v;
+        return polynomial(s, c, 8);
     }
     if (s >= -35.0) {  // C: polynomial of degree 7, all terms negative
         static const double c[8] = {-4.320221063e+03, -1.038384026e+03, -1.065501873e+02,
                                     -6.051367875,     -2.054332446e-01, -4.169739389e-03,
                                     -4.687195829e-05, -2.252755540e-07};
-        double f = 0, df = 0, d2f = 0;
-        for (int k = 7; k >= 0; --k) {
-            d2f = d2f * s + 2 * df;
-            df = df * s + f;
-            f = f * s + c[k];
-        }
-        v.F_mm = f;
-        v.dF = df;
-        v.d2F_1pmm = d2f;
-        return v;
+        return polynomial(s, c, 7);
     }
     if (s >= -38.426669071) return circle(s, 16.446, -1.0, 13.0, 26.210665);  // D: flange root
     if (s >= -39.764473993) {  // E: straight flank at 70 deg
