@@ -17,3 +17,14 @@ bogie_add_example(ramped_run 1.0)
 bogie_add_example(hysteresis 1.0)
 bogie_add_example(supercritical 1.0)
 bogie_add_example(topology_variant 0.5)
+
+# The EN 15302 benchmark takes the reference data folder instead of an end time; it is fast, so
+# ctest runs it in full.
+add_executable(en15302_benchmark en15302_benchmark.cpp)
+target_link_libraries(en15302_benchmark PRIVATE bogie_core bogie_warnings)
+target_compile_definitions(en15302_benchmark PRIVATE BOGIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(en15302_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+add_test(NAME example_en15302_benchmark
+         COMMAND en15302_benchmark ${PROJECT_SOURCE_DIR}/tests/data/en15302
+                 ${CMAKE_BINARY_DIR}/example-output/en15302_benchmark)
+set_tests_properties(example_en15302_benchmark PROPERTIES LABELS example TIMEOUT 300)

@@ -33,6 +33,7 @@ add_library(bogie_core
   contact_geometry/kalker.cpp
   contact_geometry/wheelset_contact.cpp
   contact_geometry/conicity.cpp
+  contact_geometry/en15302.cpp
   contact_geometry/contact_plots.cpp
 )
 target_include_directories(bogie_core PUBLIC

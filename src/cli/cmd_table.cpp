@@ -83,7 +83,8 @@ void addSetupOptions(CLI::App* app, SetupOptions& o) {
     app->add_option("--scan-step-mm", o.scanStep_mm, "step of the gap scan on the wheel [mm]")
         ->capture_default_str();
     app->add_flag("--no-roll", o.noRoll,
-                  "neglect the wheelset roll: each wheel's contact found on its own at zero roll");
+                  "neglect the wheelset roll: each wheel's contact found on its own at zero roll "
+                  "(EN 15302's convention)");
 }
 
 ProfileOptions profileOptions(const SetupOptions& o) {

@@ -19,7 +19,10 @@ SmoothingSpline::SmoothingSpline(std::vector<double> y, const std::vector<double
         if (!(h[i] > 0)) throw std::invalid_argument("SmoothingSpline: abscissae not increasing");
     }
     const double hbar = (m_y.back() - m_y.front()) / (n - 1);
-    const double lambda = hbar * std::pow(cutoff / (2 * M_PI), 4);
+    // sum_i w_i e_i^2 ~ (1/hbar) integral e^2 dy, so the transfer function is
+    // 1 / (1 + lambda hbar k^4) at wavenumber k: lambda hbar = (L / 2 pi)^4 puts the half-power
+    // point at wavelength L.
+    const double lambda = std::pow(cutoff / (2 * M_PI), 4) / hbar;
     // inverse weights 1/w_i
     std::vector<double> winv(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {

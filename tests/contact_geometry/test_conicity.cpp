@@ -9,6 +9,7 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/contact_geometry/conicity.h"
+#include "bogie/contact_geometry/en15302.h"
 #include "bogie/contact_geometry/wheelset_contact.h"
 #include "bogie/profiles/profile_io.h"
 #include "support/temp_dir.h"
@@ -18,68 +19,6 @@ using ::testing::HasSubstr;
 
 namespace {
 const std::string kEn = BOGIE_TEST_DIR "/data/en15302/";
-
-struct Case {
-    const char* name;
-    double yFirst_mm;        // grid of dr_ce_*.dat (../shared/reference/README.md)
-    const char* wheelRight;  // EN 15302 Annex E set-up
-    const char* wheelLeft;
-    double dRight_mm, dLeft_mm;
-};
-const Case kCases[] = {
-    {"E1", -6.8, "A", "A", 920, 920}, {"E2", -6.8, "B", "B", 920, 920},
-    {"E3", -6.8, "H", "H", 920, 920}, {"E4", -7.1, "I", "I", 920, 920},
-    {"E5", -6.8, "A", "A", 920, 918}, {"E6", -6.9, "B", "B", 920, 918},
-    {"E7", -6.8, "H", "H", 920, 918}, {"E8", -7.1, "I", "I", 920, 918},
-    {"E9", -6.8, "A", "B", 920, 920},
-};
-
-struct Reference {
-    double amplitude_mm, conicity, upper, lower;
-};
-
-std::vector<Reference> readBen(const std::string& name) {
-    std::ifstream in(kEn + "ben_" + name + ".dat");
-    std::vector<Reference> out;
-    std::string l;
-    while (std::getline(in, l)) {
-        std::istringstream is(l);
-        Reference r;
-        if (is >> r.amplitude_mm >> r.conicity >> r.upper >> r.lower) out.push_back(r);
-    }
-    return out;
-}
-
-/// dr_ce_*.dat holds delta-r alone on a 0.1 mm grid of y starting at yFirst; blank lines ignored.
-DeltaRFunction readReferenceDeltaR(const Case& c) {
-    std::ifstream in(kEn + "dr_ce_" + c.name + ".dat");
-    std::vector<double> y, dr;
-    double v;
-    int i = 0;
-    while (in >> v) {
-        y.push_back((c.yFirst_mm + 0.1 * i++) * 1e-3);
-        dr.push_back(v * 1e-3);
-    }
-    return DeltaRFunction(y, dr, c.name);
-}
-
-/// Our contact search on the EN 15302 reference profiles, as the standard's implementation sets
-/// them up (gauge 1435.16 mm, flange back 1360 mm), y from -9 to 9 mm on the reference delta r's
-/// own 0.1 mm grid (a contact jump is smeared over one grid step, as in the reference).
-std::vector<ContactPosition> ownSearch(const Case& c) {
-    const Profile left = loadProfile(kEn + "RUIC519" + c.wheelLeft + ".dat", ProfileKind::Wheel);
-    const Profile right = loadProfile(kEn + "RUIC519" + c.wheelRight + ".dat", ProfileKind::Wheel);
-    const Profile rail = loadProfile(kEn + "SUIC519A.dat", ProfileKind::Rail);
-    TrackSetup s;
-    s.gauge_m = 1.43516;
-    s.r0Left_m = c.dLeft_mm / 2e3;
-    s.r0Right_m = c.dRight_mm / 2e3;
-    LateralGrid g;
-    g.yMin_m = -0.009;
-    g.yMax_m = 0.009;
-    g.step_m = 1e-4;
-    return WheelsetOnTrack(left, right, rail, s).solveGrid(g);
-}
 }  // namespace
 
 TEST(Conicity, LinearDeltaRGivesLambdaExactly) {
@@ -122,48 +61,95 @@ TEST(Conicity, OffsetDeltaRShiftsTheCentre) {
 // E1-E4 (printed to 3 decimals) and to 0.01 for E5-E9, where the centre of the oscillation is
 // shifted and the reference's way of finding it is not documented (largest difference 0.006, E5).
 TEST(Conicity, En15302ReferenceDeltaRWithinTolerance) {
-    for (const Case& c : kCases) {
-        const DeltaRFunction dr = readReferenceDeltaR(c);
-        const auto ref = readBen(c.name);
-        ASSERT_EQ(ref.size(), 66u) << c.name;  // 1.0 ... 7.5 mm in 0.1 mm
+    for (const En15302Case& c : en15302Cases()) {
+        const auto rows = runEn15302Case(kEn, c);
+        ASSERT_EQ(rows.size(), 66u) << c.name;  // 1.0 ... 7.5 mm in 0.1 mm
         int checked = 0;
-        for (const Reference& r : ref) {
-            const ConicityResult k = equivalentConicity(dr, r.amplitude_mm * 1e-3);
-            if (!k.valid) {
-                EXPECT_GE(r.amplitude_mm, 5.15) << c.name;
+        for (const En15302Row& r : rows) {
+            const double a_mm = r.ref.amplitude_m * 1e3;
+            if (!r.fromReferenceDeltaR.valid) {
+                EXPECT_GE(a_mm, 5.15) << c.name;
                 continue;
             }
             ++checked;
-            EXPECT_LE(k.klingel, r.upper + 1e-9) << c.name << " at " << r.amplitude_mm << " mm";
-            EXPECT_GE(k.klingel, r.lower - 1e-9) << c.name << " at " << r.amplitude_mm << " mm";
-            const bool symmetric = &c - kCases < 4;
-            EXPECT_NEAR(k.klingel, r.conicity, symmetric ? 2e-3 : 1e-2)
-                << c.name << " at " << r.amplitude_mm << " mm";
+            EXPECT_TRUE(r.referenceDeltaRInBand) << c.name << " at " << a_mm << " mm";
+            EXPECT_NEAR(r.fromReferenceDeltaR.klingel, r.ref.conicity, c.symmetric() ? 2e-3 : 1e-2)
+                << c.name << " at " << a_mm << " mm";
         }
         EXPECT_GE(checked, 42) << c.name;
     }
 }
 
-// Our own contact search on the reference profiles, E1-E4 (symmetric wheelsets): within the
-// tolerance band for amplitudes up to 6 mm. Known deviations, reported in README.md and not
-// tested: above 6 mm flange contact dominates and our flange contact starts about 0.3 mm earlier
-// than in the standard's implementation (whose exact gauge-point and contact conventions are not
-// documented); and for E3 the contact jump from tread to flange root lies 0.1 mm lower in y
-// (between 2.4 and 2.5 mm instead of 2.5 and 2.6 mm), so the steep rise of the conicity at
-// amplitudes 2.5-2.7 mm comes 0.1 mm early and leaves the band there.
-TEST(Conicity, En15302OwnContactSearchE1toE4) {
-    for (int i = 0; i < 4; ++i) {
-        const Case& c = kCases[i];
-        const DeltaRFunction dr = DeltaRFunction::fromPositions(ownSearch(c));
-        for (const Reference& r : readBen(c.name)) {
-            if (r.amplitude_mm > 6.0 + 1e-9) continue;
-            if (i == 2 && r.amplitude_mm > 2.45 && r.amplitude_mm < 2.75) continue;  // E3 jump
-            const ConicityResult k = equivalentConicity(dr, r.amplitude_mm * 1e-3);
-            ASSERT_TRUE(k.valid);
-            EXPECT_LE(k.klingel, r.upper + 1e-9) << c.name << " at " << r.amplitude_mm << " mm";
-            EXPECT_GE(k.klingel, r.lower - 1e-9) << c.name << " at " << r.amplitude_mm << " mm";
+// Our own contact search on the reference profiles (en15302.h set-up: no wheelset roll), all nine
+// cases, every amplitude 1.0-7.5 mm: inside the Annex F band (ref +- min(0.05, 0.5 ref)). Known
+// exceptions, tested against the standard's second, wider band instead: E3 at the three amplitudes
+// after each of its two contact jumps. The H wheel's contact jumps from the tread (s = +7.7 mm) to
+// the flange root (s = -19.3 mm) at y = 2.477 mm in our search, between 2.5 and 2.6 mm in the
+// reference; and onto the flange at 6.66-6.70 mm against 6.7-6.8 mm. Both come 0.02-0.04 mm early
+// (a gap difference of a few micrometres at the second point), so the steep rise of the conicity
+// starts one 0.1 mm amplitude step early: 2.5-2.7 mm and 6.7-6.9 mm.
+TEST(Conicity, En15302OwnContactSearchWithinTolerance) {
+    int inBand = 0, wide = 0;
+    for (const En15302Case& c : en15302Cases()) {
+        for (const En15302Row& r : runEn15302Case(kEn, c)) {
+            const double a_mm = r.ref.amplitude_m * 1e3;
+            ASSERT_TRUE(r.fromContactSearch.valid) << c.name << " at " << a_mm << " mm";
+            const bool e3Jump =
+                c.name == "E3" && ((a_mm > 2.45 && a_mm < 2.75) || (a_mm > 6.65 && a_mm < 6.95));
+            if (e3Jump) {
+                EXPECT_FALSE(r.contactSearchInBand) << "E3 at " << a_mm << " mm: now in the band; "
+                                                       "update the test and README.md";
+                EXPECT_TRUE(r.contactSearchInWideBand) << "E3 at " << a_mm << " mm";
+                ++wide;
+            } else {
+                EXPECT_TRUE(r.contactSearchInBand)
+                    << c.name << " at " << a_mm << " mm: " << r.fromContactSearch.klingel
+                    << " not in [" << r.ref.lower << ", " << r.ref.upper << "]";
+                inBand += r.contactSearchInBand;
+            }
         }
     }
+    EXPECT_EQ(inBand, 9 * 66 - 6);
+    EXPECT_EQ(wide, 6);
+}
+
+// The set-up matters: with the wheelset roll about the axle centre (our default for RSGEO tables),
+// the treads swing sideways by r0 phi and flange contact comes about 0.5 mm early, so E1 leaves the
+// band from 6.2 mm on. This guards the no-roll convention of en15302Setup.
+TEST(Conicity, En15302WithRollFlangeContactComesEarly) {
+    const En15302Case& c = en15302Cases()[0];
+    const Profile a = loadProfile(kEn + "RUIC519A.dat", ProfileKind::Wheel);
+    const Profile rail = loadProfile(kEn + "SUIC519A.dat", ProfileKind::Rail);
+    TrackSetup s = en15302Setup(c);
+    s.withRoll = true;
+    LateralGrid g;
+    g.yMin_m = -0.009;
+    g.yMax_m = 0.009;
+    g.step_m = 1e-4;
+    const DeltaRFunction dr = DeltaRFunction::fromPositions(WheelsetOnTrack(a, a, rail, s).solveGrid(g));
+    const auto ref = readEn15302Reference(kEn, c);
+    const auto at = [&](double a_mm) {
+        for (const auto& r : ref)
+            if (std::fabs(r.amplitude_m * 1e3 - a_mm) < 1e-6) return r;
+        throw std::logic_error("amplitude not in ben_E1.dat");
+    };
+    EXPECT_LE(equivalentConicity(dr, 5e-3).klingel, at(5.0).upper);
+    EXPECT_GT(equivalentConicity(dr, 7e-3).klingel, at(7.0).upper + 0.1);
+}
+
+TEST(Conicity, En15302ReferenceFileErrors) {
+    test::TempDir dir;
+    const En15302Case& c = en15302Cases()[0];
+    EXPECT_THROW(readEn15302Reference(dir.path(), c), InputError);
+    test::writeLines(dir.file("ben_E1.dat"), {"1.0 0.125 0.175 0.075 0.175 0.075", "1.1 0.128 x"});
+    try {
+        readEn15302Reference(dir.path(), c);
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("ben_E1.dat:2:"));
+    }
+    test::writeLines(dir.file("dr_ce_E1.dat"), {"-1", "", "0", "nan"});
+    EXPECT_THROW(readEn15302DeltaR(dir.path(), c), InputError);
 }
 
 TEST(Conicity, AmplitudeRange) {

@@ -62,14 +62,25 @@ TEST(S1002, MatchesMBenchPrwWithin1um) {
     EXPECT_LT(worst, 1e-3);
 }
 
-// The smoothed point profile stays close to the formula: 5e-3 mm on the tread and flange (the
-// smoothing spline's cut-off of 1 mm rounds only the sharp curvature changes).
+// The smoothed point profile stays close to the formula. With the interpolating spline (cut-off 0)
+// to 1e-3 mm, the rounding of the printed points; with the default 1 mm cut-off to 1e-2 mm: the
+// smoothing rounds the curvature jump where the flange sections meet (worst at s = -38.3 mm, on the
+// steep flank, 8.5 um in z there, about 3 um normal to the profile), and nothing else.
 TEST(S1002, SmoothedPrwProfileFollowsFormula) {
-    const Profile p = loadProfile(kProfiles + "MBench_S1002_v3.prw", ProfileKind::Wheel);
-    double worst = 0;
-    for (double s = -60; s <= 55; s += 0.05) worst = std::max(worst, std::fabs(p.z(s * 1e-3) * 1e3 + s1002(s).F_mm));
-    EXPECT_LT(worst, 5e-3);
+    auto worstDeviation_mm = [](double cutoff_m, double sFrom, double sTo) {
+        ProfileOptions o;
+        o.smoothing_m = cutoff_m;
+        const Profile p = loadProfile(kProfiles + "MBench_S1002_v3.prw", ProfileKind::Wheel, o);
+        double worst = 0;
+        for (double s = sFrom; s <= sTo; s += 0.05)
+            worst = std::max(worst, std::fabs(p.z(s * 1e-3) * 1e3 + s1002(s).F_mm));
+        return worst;
+    };
+    EXPECT_LT(worstDeviation_mm(0.0, -60, 55), 1e-3);
+    EXPECT_LT(worstDeviation_mm(1e-3, -60, 55), 1e-2);
+    EXPECT_LT(worstDeviation_mm(1e-3, -35, 55), 2e-3);  // tread and flange root
     // the slope agrees on the tread (contact angle), to 1e-3
+    const Profile p = loadProfile(kProfiles + "MBench_S1002_v3.prw", ProfileKind::Wheel);
     for (double s = -20; s <= 30; s += 1) EXPECT_NEAR(p.evaluate(s * 1e-3).dz, -s1002(s).dF, 1e-3) << s;
 }
 
@@ -168,6 +179,25 @@ TEST(SmoothingSpline, InterpolatesWithoutSmoothingAndDampsNoise) {
         worst = std::max(worst, std::fabs(d2f + 200.0 * 200 * std::sin(200 * yy)));
     }
     EXPECT_LT(worst, 0.1 * 200 * 200);
+}
+
+// The smoothing law of smoothing_spline.h: a sine of wavelength w through evenly spaced points is
+// passed with the gain 1 / (1 + (L / w)^4) for the cut-off L. Checked in the middle of a 60 mm
+// record (away from the natural end conditions) for w = L (gain 1/2), w = L/2 (1/17) and w = 5 L
+// (0.9984); tolerance 0.02 absolute, the discretisation of the integral by 0.05 mm points.
+TEST(SmoothingSpline, GainFollowsTheCutOffWavelength) {
+    const double L = 1e-3, h = 5e-5;
+    for (double w : {L, L / 2, 5 * L}) {
+        std::vector<double> y, z;
+        for (int i = 0; i <= 1200; ++i) {
+            y.push_back(i * h);
+            z.push_back(std::sin(2 * M_PI * y.back() / w));
+        }
+        const SmoothingSpline spline(y, z, L);
+        double amp = 0;
+        for (std::size_t i = 400; i <= 800; ++i) amp = std::max(amp, std::fabs(spline.fitted()[i]));
+        EXPECT_NEAR(amp, 1 / (1 + std::pow(L / w, 4)), 0.02) << "wavelength " << w;
+    }
 }
 
 // Bad input: each a clear InputError naming the file (and the line where there is one).

@@ -64,8 +64,10 @@ struct TrackSetup {
     double scanStep_m = 1e-4;
     double twoPointTolerance_m = 1e-5;
     double twoPointSeparation_m = 1e-3;
-    /// false: neglect the roll angle (phi = 0, each wheel's contact found on its own, as some
-    /// conicity tools do); true (default): roll and height such that both wheels touch.
+    /// false: neglect the roll angle (phi = 0, each wheel's contact found on its own; y is then the
+    /// lateral displacement of the treads, the convention of EN 15302's reference delta r, see
+    /// en15302.h); true (default): roll about the axle centre and height such that both wheels
+    /// touch (y of the axle centre, as the report's equations of motion need).
     bool withRoll = true;
     /// Floor B >= kConformalFloor * A used for the ellipse of conformal contacts.
     static constexpr double kConformalFloor = 0.05;

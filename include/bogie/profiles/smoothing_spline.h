@@ -6,7 +6,7 @@
 /// Law: f minimises  sum_i w_i (z_i - f(y_i))^2 + lambda * integral f''(y)^2 dy  with natural end
 /// conditions (f'' = 0 at both ends). The weights are w_i = (local point spacing)/(mean spacing),
 /// so the sum approximates an integral and uneven point spacing does not bias the fit. The smoothing
-/// is set by a cut-off wavelength L: lambda = hbar * (L / 2 pi)^4 (hbar = mean spacing); features
+/// is set by a cut-off wavelength L: lambda = (L / 2 pi)^4 / hbar (hbar = mean spacing); features
 /// longer than L pass almost unchanged, shorter ones (measurement noise, rounding of the printed
 /// coordinates) are damped as 1 / (1 + (L / wavelength)^4). L = 0 gives the natural cubic
 /// interpolating spline. Solved as one banded (pentadiagonal) SPD system with Eigen's sparse LDLT.
