@@ -1,8 +1,9 @@
 #include "bogie/io/gnuplot.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -22,8 +23,9 @@ std::string quote(const std::string& s) {
 
 void runGnuplot(const std::string& script) {
     if (!gnuplotAvailable()) {
-        throw InputError("gnuplot is not installed; install the Debian package gnuplot-nox "
-                         "(scripts/install-deps.sh does) to get PNG plots");
+        throw InputError(
+            "gnuplot is not installed; install the Debian package gnuplot-nox "
+            "(scripts/install-deps.sh does) to get PNG plots");
     }
     char tmpl[] = "/tmp/bogie-gnuplot-XXXXXX";
     const int fd = ::mkstemp(tmpl);
@@ -44,6 +46,22 @@ void runGnuplot(const std::string& script) {
     if (rc != 0) throw InputError("gnuplot failed: " + err.str());
 }
 
+namespace {
+/// For a CSV whose last line lacks its newline (a row cut by a crash, see csv_writer.h): the
+/// gnuplot `every` clause that stops before that line; otherwise empty.
+std::string dropCutLastLine(const std::string& file) {
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    if (!in || in.tellg() <= 0) return "";
+    in.seekg(-1, std::ios::end);
+    if (in.get() == '\n') return "";
+    in.seekg(0);
+    long lines = 0;  // newline-terminated lines, the header included
+    for (char c; in.get(c);) lines += c == '\n';
+    if (lines < 2) return "";
+    return " every ::0::" + std::to_string(lines - 2);
+}
+}  // namespace
+
 void linePlot(const std::string& out, const std::string& title, const std::string& xlabel,
               const std::string& ylabel, const std::vector<PlotSeries>& series,
               const std::string& extra) {
@@ -57,8 +75,8 @@ void linePlot(const std::string& out, const std::string& title, const std::strin
       << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {
         const auto& p = series[i];
-        s << (i ? ", \\\n     " : "") << quote(p.file) << " skip 1 using " << p.using_
-          << " with " << p.style << " title " << quote(p.title);
+        s << (i ? ", \\\n     " : "") << quote(p.file) << " skip 1" << dropCutLastLine(p.file)
+          << " using " << p.using_ << " with " << p.style << " title " << quote(p.title);
     }
     s << "\n";
     runGnuplot(s.str());

@@ -38,6 +38,8 @@ Table readCsv(const std::string& path) {
         while (std::getline(ss, c, ',')) t.header.push_back(c);
     }
     while (std::getline(in, line)) {
+        // A last line without its newline is a row cut by a crash (csv_writer.h): dropped.
+        if (in.eof()) break;
         if (line.empty()) continue;
         std::vector<double> r;
         std::stringstream ss(line);

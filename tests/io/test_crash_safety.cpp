@@ -1,12 +1,14 @@
 // Crash-safe outputs: a simulation killed with SIGKILL at random moments (10 tries) leaves every
-// CSV valid up to its last complete row (never half a row), and run.json / final_state.csv either
-// absent or complete (they are written atomically).
+// CSV valid up to its last newline (every newline-terminated row complete; a last line without a
+// newline may be cut, see csv_writer.h, and `bogie plot` must still read the folder), and run.json
+// / final_state.csv either absent or complete (they are written atomically).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -18,12 +20,14 @@
 
 namespace {
 
-// Every line has the header's number of comma-separated fields, each a number; the file ends
-// with a newline.
-void checkCsv(const std::string& path) {
-    const std::string text = bogie::test::readFile(path);
-    ASSERT_FALSE(text.empty()) << path;
-    ASSERT_EQ(text.back(), '\n') << path << " ends in the middle of a row";
+// Every newline-terminated line has the header's number of comma-separated fields, each a
+// number. Returns true if the file ends in a line cut without its newline (allowed only for the
+// streamed CSVs, not for files renamed into place).
+bool checkCsv(const std::string& path) {
+    std::string text = bogie::test::readFile(path);
+    EXPECT_FALSE(text.empty()) << path;
+    const bool cut = !text.empty() && text.back() != '\n';
+    text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
     std::istringstream in(text);
     std::string header, line;
     std::getline(in, header);
@@ -34,15 +38,16 @@ void checkCsv(const std::string& path) {
     int row = 1;
     while (std::getline(in, line)) {
         ++row;
-        ASSERT_EQ(fields(line), n) << path << " row " << row;
+        EXPECT_EQ(fields(line), n) << path << " row " << row;
         std::stringstream ss(line);
         std::string cell;
         while (std::getline(ss, cell, ',')) {
             char* end = nullptr;
             std::strtod(cell.c_str(), &end);
-            ASSERT_EQ(*end, '\0') << path << " row " << row << " cell '" << cell << "'";
+            EXPECT_EQ(*end, '\0') << path << " row " << row << " cell '" << cell << "'";
         }
     }
+    return cut;
 }
 
 }  // namespace
@@ -68,8 +73,11 @@ TEST(CrashSafety, SigkillAtRandomTimes) {
         int status = 0;
         ::waitpid(pid, &status, 0);
         namespace fs = std::filesystem;
-        for (const char* f : {"states.csv", "contact.csv", "final_state.csv"}) {
+        for (const char* f : {"states.csv", "contact.csv"}) {
             if (fs::exists(out + "/" + f)) checkCsv(out + "/" + f);
+        }
+        if (fs::exists(out + "/final_state.csv")) {
+            EXPECT_FALSE(checkCsv(out + "/final_state.csv")) << "final_state.csv is cut";
         }
         if (fs::exists(out + "/run.json")) {
             EXPECT_NO_THROW(nlohmann::json::parse(bogie::test::readFile(out + "/run.json")));
@@ -81,6 +89,13 @@ TEST(CrashSafety, SigkillAtRandomTimes) {
             EXPECT_TRUE(name.find(".tmp-") != std::string::npos || name == "states.csv" ||
                         name == "contact.csv" || name == "final_state.csv" || name == "run.json")
                 << name;
+        }
+        if (fs::exists(out + "/states.csv") && fs::file_size(out + "/states.csv") > 0) {
+            // the plots read what was written, dropping a cut last line
+            const std::string plot = std::string(BOGIE_EXE) + " plot " + out + " >/dev/null 2>&1";
+            if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+                EXPECT_EQ(std::system(plot.c_str()), 0) << plot;
+            }
         }
     }
     EXPECT_GE(killedWhileRunning, 5);  // most trials must really interrupt the run

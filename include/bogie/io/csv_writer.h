@@ -4,8 +4,12 @@
 ///
 /// Rows are formatted into a buffer and handed to the kernel as whole lines with one write(2) per
 /// flush, and flushed at least every `flushInterval_s` of wall time and when the buffer fills. A run
-/// killed at any moment (even SIGKILL) therefore leaves the file valid up to its last complete row:
-/// never half a row. Numbers are written with 10 significant digits (%.10g) unless set otherwise.
+/// that ends in an exception or a handled signal leaves only complete rows. A run killed outright
+/// (SIGKILL, power loss) leaves every newline-terminated row complete; its last line may lack the
+/// newline and be cut, because Linux may stop a multi-page write(2) to a regular file at a 4 KiB
+/// page boundary when a fatal signal arrives, and a row can straddle such a boundary. Readers must
+/// drop a last line without its newline (bogie's own readers do). Numbers are written with 10
+/// significant digits (%.10g) unless set otherwise.
 
 #include <chrono>
 #include <string>
