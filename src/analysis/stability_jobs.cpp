@@ -1,5 +1,6 @@
 #include "bogie/analysis/stability_jobs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -45,10 +46,24 @@ std::string describePoint(const Scenario& s) {
 }
 
 std::vector<std::string> equilibriumColumns() {
-    return {"radius_m",  "speed_mps", "superelevation_deg", "q1_m",   "q2_rad", "q3_m",
-            "q4_rad",    "q5_m",      "q6_rad",             "q7_rad", "q8_rad", "ideal_yaw_front_rad",
-            "ideal_yaw_rear_rad", "residual", "iterations", "hunting_real_part_per_s",
-            "hunting_frequency_Hz", "stable"};
+    return {"radius_m",
+            "speed_mps",
+            "superelevation_deg",
+            "q1_m",
+            "q2_rad",
+            "q3_m",
+            "q4_rad",
+            "q5_m",
+            "q6_rad",
+            "q7_rad",
+            "q8_rad",
+            "ideal_yaw_front_rad",
+            "ideal_yaw_rear_rad",
+            "residual",
+            "iterations",
+            "hunting_real_part_per_s",
+            "hunting_frequency_Hz",
+            "stable"};
 }
 
 std::vector<double> equilibriumRow(const Scenario& s, const BogieParameters& p,
@@ -58,10 +73,24 @@ std::vector<double> equilibriumRow(const Scenario& s, const BogieParameters& p,
     const double ideal = s.radius_m ? p.b_m / *s.radius_m : 0.0;
     const double re = e.leastDamped ? e.leastDamped->lambda.real() : std::nan("");
     const double f = e.leastDamped ? e.leastDamped->frequency_Hz : std::nan("");
-    return {R,        s.speed_mps, s.superelevation_deg, y[st::q1], y[st::q2], y[st::q3],
-            y[st::q4], y[st::q5],  y[st::q6],            y[st::q7], y[st::q8], -ideal,
-            ideal,    e.equilibrium.residualNorm, static_cast<double>(e.equilibrium.iterations),
-            re,       f,           (e.leastDamped && re < 0) ? 1.0 : 0.0};
+    return {R,
+            s.speed_mps,
+            s.superelevation_deg,
+            y[st::q1],
+            y[st::q2],
+            y[st::q3],
+            y[st::q4],
+            y[st::q5],
+            y[st::q6],
+            y[st::q7],
+            y[st::q8],
+            -ideal,
+            ideal,
+            e.equilibrium.residualNorm,
+            static_cast<double>(e.equilibrium.iterations),
+            re,
+            f,
+            (e.leastDamped && re < 0) ? 1.0 : 0.0};
 }
 
 EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVector& y0,
@@ -78,8 +107,8 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         }
     }
     if (!done) {
-        const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s,
-                                                 s.outputStep_s, nullptr);
+        const SimulationResult r =
+            runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s, s.outputStep_s, nullptr);
         if (r.derailed) throw SolverError("the settling run derailed: " + r.derailmentMessage);
         if (r.solverFailed) throw SolverError("the settling run failed: " + r.solverMessage);
         p.settle_s = r.tEnd_s;
@@ -142,11 +171,10 @@ LinearCriticalReport linearCriticalSpeed(ModelSetup& m, const Scenario& s,
     first.speed_mps = speeds.front();
     const EquilibriumPoint seed = settleAndSolve(m, first, StateVector::Zero(), true);
     OperatingPoint base = s.program().start;
-    rep.result = findLinearCriticalSpeed(
-        *m.model, base, speeds, seed.equilibrium.y, bandOf(s), 0.01,
-        [&progress](double f) {
-            if (progress) progress(f, 0);
-        });
+    rep.result = findLinearCriticalSpeed(*m.model, base, speeds, seed.equilibrium.y, bandOf(s),
+                                         0.01, [&progress](double f) {
+                                             if (progress) progress(f, 0);
+                                         });
     if (!rep.result.found) {
         auto re = [](const EigenPoint& e) {
             const auto md = leastDampedHunting(e.modes);
@@ -160,8 +188,8 @@ LinearCriticalReport linearCriticalSpeed(ModelSetup& m, const Scenario& s,
               << " m/s (real part " << r0 << " 1/s); start the speed range lower";
         } else {
             o << "the least-damped hunting mode does not cross the imaginary axis between "
-              << speeds.front() << " and " << speeds.back() << " m/s (real part " << r0
-              << " to " << r1 << " 1/s); widen the speed range (--speeds or analysis.speeds_mps)";
+              << speeds.front() << " and " << speeds.back() << " m/s (real part " << r0 << " to "
+              << r1 << " 1/s); widen the speed range (--speeds or analysis.speeds_mps)";
         }
         rep.notFoundMessage = o.str();
     }
@@ -173,9 +201,8 @@ void writeEigenFiles(const std::string& dir, const LinearCriticalReport& r) {
         CsvWriter all(dir + "/eigenvalues.csv",
                       {"speed_mps", "re_per_s", "im_rad_per_s", "frequency_Hz", "damping_ratio",
                        "dominant_q", "mode", "hunting_candidate"});
-        CsvWriter least(dir + "/least_damped.csv",
-                        {"speed_mps", "re_per_s", "im_rad_per_s", "frequency_Hz", "damping_ratio",
-                         "dominant_q"});
+        CsvWriter least(dir + "/least_damped.csv", {"speed_mps", "re_per_s", "im_rad_per_s",
+                                                    "frequency_Hz", "damping_ratio", "dominant_q"});
         for (const EigenPoint& e : r.result.scan) {
             int idx = 0;
             for (const Mode& md : e.modes) {
@@ -208,21 +235,21 @@ void writeEigenFiles(const std::string& dir, const LinearCriticalReport& r) {
 namespace {
 
 class DecelerationWriter : public SimulationObserver {
-public:
+  public:
     DecelerationWriter(const std::string& path, OperatingProgram program)
         : m_csv(path, {"t_s", "speed_mps", "q1_m", "q3_m", "q5_m", "q2_rad", "q4_rad"}, 10),
           m_program(program) {}
     void onOutput(double t, const StateVector& y, const ContactOutput&,
                   const std::vector<std::pair<std::string, double>>&) override {
-        m_csv.addRow({t, m_program.at(t).speed_mps, y[st::q1], y[st::q3], y[st::q5], y[st::q2],
-                      y[st::q4]});
+        m_csv.addRow(
+            {t, m_program.at(t).speed_mps, y[st::q1], y[st::q3], y[st::q5], y[st::q2], y[st::q4]});
     }
     CsvWriter m_csv;
     OperatingProgram m_program;
 };
 
 class StepWriter : public SimulationObserver {
-public:
+  public:
     explicit StepWriter(const std::string& path)
         : m_csv(path, {"t_s", "speed_mps", "q1_m", "q3_m", "q5_m"}, 10) {}
     void onOutput(double t, const StateVector& y, const ContactOutput&,
@@ -236,8 +263,7 @@ public:
 }  // namespace
 
 CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std::string& dir,
-                                    bool linear, bool nonlinear,
-                                    const ProgressCallback& progress) {
+                                    bool linear, bool nonlinear, const ProgressCallback& progress) {
     CriticalSpeedsReport rep;
     if (linear) {
         const LinearCriticalReport lin =
@@ -290,8 +316,8 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         p.speedRate_mps2 = ns.rate_mps2;
         writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
     }
-    NonlinearCriticalResult nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns,
-                                                            writer.get(), progress);
+    NonlinearCriticalResult nl =
+        findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(), progress);
     // Without a given start speed, a start 10 m/s above the linear critical speed may derail in a
     // curve: retry closer to it (3 m/s, then 1 m/s above).
     if (!s.analysis.startSpeed_mps && rep.linearFound) {
@@ -307,7 +333,29 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
                 p.speedRate_mps2 = ns.rate_mps2;
                 writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
             }
-            nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(),
+            nl =
+                findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(), progress);
+        }
+        // In sharp curves the attractor above the linear critical speed can run into flange
+        // contact even 1 m/s above it (Fig. 5.21, R = 800-1100 m). A subcritical bifurcation has
+        // its hunting attractor below the linear critical speed too: start there, with a kick
+        // large enough (5 mm) to leave the stable equilibrium's basin.
+        for (double below : {2.0, 8.0, 20.0}) {
+            if (!nl.deceleration.derailed || nl.huntingAtStart) break;
+            rep.lines.push_back("note: derailed on the attractor at " +
+                                fmt("%.2f", ns.start.speed_mps) + " m/s; starting " +
+                                fmt("%.0f", below) +
+                                " m/s below the linear critical speed with q1(0) = 5 mm");
+            ns.start.speed_mps = rep.linearSpeed_mps - below;
+            StateVector kicked = y0;
+            kicked[st::q1] = std::max(kicked[st::q1], 5e-3);
+            if (writer) {
+                OperatingProgram p;
+                p.start = ns.start;
+                p.speedRate_mps2 = ns.rate_mps2;
+                writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
+            }
+            nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, kicked, ns, writer.get(),
                                             progress);
         }
     }
@@ -317,14 +365,12 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         for (const auto& e : nl.envelope) env.addRow({e.t_s, e.speed_mps, e.amplitude_m});
     }
     rep.lines.push_back("hunting amplitude (q1, half peak-to-peak) at the start speed " +
-                        fmt("%.2f", ns.start.speed_mps) + " m/s: " +
-                        fmt("%.3f", nl.startAmplitude_m * 1e3) + " mm");
-    rep.json["nonlinear"] = {{"start_speed_mps", ns.start.speed_mps},
-                             {"rate_mps2", ns.rate_mps2},
-                             {"threshold_m", ns.detector.threshold_m},
-                             {"window_s", ns.detector.window_s},
-                             {"start_amplitude_m", nl.startAmplitude_m},
-                             {"found", nl.found}};
+                        fmt("%.2f", ns.start.speed_mps) +
+                        " m/s: " + fmt("%.3f", nl.startAmplitude_m * 1e3) + " mm");
+    rep.json["nonlinear"] = {
+        {"start_speed_mps", ns.start.speed_mps},    {"rate_mps2", ns.rate_mps2},
+        {"threshold_m", ns.detector.threshold_m},   {"window_s", ns.detector.window_s},
+        {"start_amplitude_m", nl.startAmplitude_m}, {"found", nl.found}};
     if (!nl.huntingAtStart && rep.linearFound && !nl.deceleration.derailed &&
         !nl.deceleration.solverFailed && ns.start.speed_mps > rep.linearSpeed_mps) {
         // Above the linear critical speed the centre is unstable, yet the oscillation stays below
@@ -336,9 +382,11 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         rep.json["bifurcation"] = rep.bifurcation;
         rep.json["nonlinear"]["speed_mps"] = rep.linearSpeed_mps;
         rep.lines.push_back(
-            "bifurcation: supercritical Hopf (above the linear critical speed the oscillation stays "
-            "weak: q1 amplitude " + fmt("%.4f", nl.startAmplitude_m * 1e3) + " mm at " +
-            fmt("%.2f", ns.start.speed_mps) + " m/s); nonlinear = linear critical speed");
+            "bifurcation: supercritical Hopf (above the linear critical speed the oscillation "
+            "stays "
+            "weak: q1 amplitude " +
+            fmt("%.4f", nl.startAmplitude_m * 1e3) + " mm at " + fmt("%.2f", ns.start.speed_mps) +
+            " m/s); nonlinear = linear critical speed");
         return rep;
     }
     if (!nl.huntingAtStart) {
@@ -354,8 +402,7 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
     }
     if (!nl.found) {
         rep.nonlinearMessage = "the bogie still hunts at the minimum speed " +
-                               fmt("%.2f", ns.minSpeed_mps) +
-                               " m/s; lower analysis.min_speed_mps";
+                               fmt("%.2f", ns.minSpeed_mps) + " m/s; lower analysis.min_speed_mps";
         if (nl.deceleration.derailed) rep.nonlinearMessage = nl.deceleration.derailmentMessage;
         if (nl.deceleration.solverFailed) rep.nonlinearMessage = nl.deceleration.solverMessage;
         return rep;
@@ -368,8 +415,8 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
     rep.lines.push_back("hunting attractor collapsed at " + fmt("%.2f", nl.speed_mps) +
                         " m/s (envelope below half its value); oscillation below " +
                         fmt("%.3g", ns.detector.threshold_m * 1e3) + " mm from " +
-                        fmt("%.2f", nl.deadSpeed_mps) + " m/s (rate " +
-                        fmt("%.3g", ns.rate_mps2) + " m/s per s)");
+                        fmt("%.2f", nl.deadSpeed_mps) + " m/s (rate " + fmt("%.3g", ns.rate_mps2) +
+                        " m/s per s)");
     if (rep.linearFound) {
         rep.bifurcation =
             nl.speed_mps < rep.linearSpeed_mps - 1.0 ? "subcritical" : "supercritical";
@@ -425,14 +472,15 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         nlohmann::json js = nlohmann::json::array();
         std::unique_ptr<CsvWriter> stepsCsv;
         if (!dir.empty()) {
-            stepsCsv = std::make_unique<CsvWriter>(dir + "/steps.csv",
-                                                   std::vector<std::string>{"speed_mps", "amplitude_m", "hunting"});
+            stepsCsv = std::make_unique<CsvWriter>(
+                dir + "/steps.csv",
+                std::vector<std::string>{"speed_mps", "amplitude_m", "hunting"});
         }
         for (const StepResult& st : rep.steps) {
             rep.lines.push_back("step " + fmt("%.2f", st.speed_mps) + " m/s, held " +
-                                fmt("%.1f", s.analysis.hold_s) + " s: " +
-                                (st.hunting ? "hunting" : "not hunting") + " (q1 amplitude " +
-                                fmt("%.4f", st.amplitude_m * 1e3) + " mm)");
+                                fmt("%.1f", s.analysis.hold_s) +
+                                " s: " + (st.hunting ? "hunting" : "not hunting") +
+                                " (q1 amplitude " + fmt("%.4f", st.amplitude_m * 1e3) + " mm)");
             js.push_back({{"speed_mps", st.speed_mps},
                           {"amplitude_m", st.amplitude_m},
                           {"hunting", st.hunting}});

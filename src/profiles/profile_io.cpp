@@ -58,7 +58,8 @@ bool parsePair(const std::string& raw, const std::string& path, int line, double
     if (*end != '\0') throw InputError(path, line, "not a number: '" + ta + "'");
     if (!(is >> tb)) throw InputError(path, line, "expected two columns (y, z), found one");
     b = std::strtod(tb.c_str(), &end);
-    if (end == tb.c_str() || *end != '\0') throw InputError(path, line, "not a number: '" + tb + "'");
+    if (end == tb.c_str() || *end != '\0')
+        throw InputError(path, line, "not a number: '" + tb + "'");
     std::string extra;
     if (!allowMore && (is >> extra))
         throw InputError(path, line, "expected two columns (y, z), found more");
@@ -85,28 +86,41 @@ RawProfile readPlain(const std::string& path) {
         if (t[0] == '#') {
             const std::string l = lower(t);
             if (l.find("profile:") != std::string::npos) {
-                if (l.find("wheel") != std::string::npos) kind = 0;
-                else if (l.find("rail") != std::string::npos) kind = 1;
-                else throw InputError(path, ln, "'# profile:' must say wheel or rail");
+                if (l.find("wheel") != std::string::npos)
+                    kind = 0;
+                else if (l.find("rail") != std::string::npos)
+                    kind = 1;
+                else
+                    throw InputError(path, ln, "'# profile:' must say wheel or rail");
             } else if (l.find("lateral:") != std::string::npos) {
-                if (l.find("field") != std::string::npos) lateral = 1;
-                else if (l.find("flange") != std::string::npos || l.find("gauge") != std::string::npos)
+                if (l.find("field") != std::string::npos)
+                    lateral = 1;
+                else if (l.find("flange") != std::string::npos ||
+                         l.find("gauge") != std::string::npos)
                     lateral = -1;
-                else throw InputError(path, ln, "'# lateral:' must say 'positive towards field' or 'towards flange/gauge'");
+                else
+                    throw InputError(
+                        path, ln,
+                        "'# lateral:' must say 'positive towards field' or 'towards flange/gauge'");
             } else if (l.find("vertical:") != std::string::npos) {
-                if (l.find("up") != std::string::npos) vertical = 1;
-                else if (l.find("down") != std::string::npos) vertical = -1;
-                else throw InputError(path, ln, "'# vertical:' must say 'positive up' or 'positive down'");
+                if (l.find("up") != std::string::npos)
+                    vertical = 1;
+                else if (l.find("down") != std::string::npos)
+                    vertical = -1;
+                else
+                    throw InputError(path, ln,
+                                     "'# vertical:' must say 'positive up' or 'positive down'");
             } else if (l.find("inclined:") != std::string::npos) {
                 r.inclined = l.find("no") == std::string::npos;
             }
             continue;
         }
         if (kind < 0 || lateral == 0 || vertical == 0)
-            throw InputError(path, ln,
-                             "plain profile without its convention header: before the points give "
-                             "'# profile: wheel|rail', '# lateral: mm, positive towards field|flange' "
-                             "and '# vertical: mm, positive up|down'");
+            throw InputError(
+                path, ln,
+                "plain profile without its convention header: before the points give "
+                "'# profile: wheel|rail', '# lateral: mm, positive towards field|flange' "
+                "and '# vertical: mm, positive up|down'");
         double a, b;
         if (!parsePair(t, path, ln, a, b, false))
             throw InputError(path, ln, "not a number: '" + t + "'");
@@ -145,7 +159,8 @@ RawProfile readSimpack(const std::string& path) {
         }
         if (inPoints) {
             double a, b;
-            if (!parsePair(t, path, ln, a, b)) throw InputError(path, ln, "not a number: '" + t + "'");
+            if (!parsePair(t, path, ln, a, b))
+                throw InputError(path, ln, "not a number: '" + t + "'");
             addPoint(r, a, b, ln);  // converted below
             continue;
         }
@@ -161,21 +176,26 @@ RawProfile readSimpack(const std::string& path) {
     }
     if (!sawBegin) throw InputError(path, 0, "SIMPACK profile without a 'point.begin' block");
     const std::string ext = lower(std::filesystem::path(path).extension().string());
-    if (type == 0 || (type < 0 && ext == ".prr")) r.kind = ProfileKind::Rail;
-    else r.kind = ProfileKind::Wheel;
+    if (type == 0 || (type < 0 && ext == ".prr"))
+        r.kind = ProfileKind::Rail;
+    else
+        r.kind = ProfileKind::Wheel;
     auto key = [&](const char* k, double def) {
         const auto it = keys.find(k);
         return it == keys.end() ? def : it->second;
     };
     const double f = key("units.len.f", 1000.0);
-    const double my = key("mirror.y", 0) != 0 ? -1.0 : 1.0, mz = key("mirror.z", 0) != 0 ? -1.0 : 1.0;
+    const double my = key("mirror.y", 0) != 0 ? -1.0 : 1.0,
+                 mz = key("mirror.z", 0) != 0 ? -1.0 : 1.0;
     const double sy = key("shift.y", 0), sz = key("shift.z", 0);
     if (!(f > 0)) throw InputError(path, 0, "units.len.f must be positive");
     if (key("rotate", 0) != 0)
-        throw InputError(path, 0, "SIMPACK 'rotate' processing is not supported; give the points unrotated");
+        throw InputError(path, 0,
+                         "SIMPACK 'rotate' processing is not supported; give the points unrotated");
     // SIMPACK's processing order: 2 shift, 3 rotate, 5 mirror (6 inversion only reorders)
     for (std::size_t i = 0; i < r.points.y_m.size(); ++i) {
-        const double y = my * (r.points.y_m[i] + sy), z = mz * (r.points.z_m[i] + sz);  // SIMPACK frame
+        const double y = my * (r.points.y_m[i] + sy),
+                     z = mz * (r.points.z_m[i] + sz);  // SIMPACK frame
         r.points.y_m[i] = y / f;
         r.points.z_m[i] = -z / f;  // z down -> up
     }
@@ -209,8 +229,9 @@ RawProfile readMiniProf(const std::string& path) {
     }
     if (!data) throw InputError(path, 0, "MiniProf file without a 'ColumnDef=' line");
     if (declared >= 0 && static_cast<std::size_t>(declared) != r.points.y_m.size())
-        throw InputError(path, 0, "XYPoints=" + std::to_string(declared) + " but " +
-                                      std::to_string(r.points.y_m.size()) + " points follow");
+        throw InputError(path, 0,
+                         "XYPoints=" + std::to_string(declared) + " but " +
+                             std::to_string(r.points.y_m.size()) + " points follow");
     return r;
 }
 
@@ -225,7 +246,8 @@ RawProfile readEn15302(const std::string& path) {
         const std::string t = trim(lines[i]);
         if (t.empty() || t[0] == '#') continue;
         double a, b;
-        if (!parsePair(t, path, ln, a, b, false)) throw InputError(path, ln, "not a number: '" + t + "'");
+        if (!parsePair(t, path, ln, a, b, false))
+            throw InputError(path, ln, "not a number: '" + t + "'");
         addPoint(r, a * 1e-3, b * 1e-3, ln);  // wheels: (s, -F); rails: (y, z up)
     }
     return r;
@@ -235,8 +257,9 @@ RawProfile readEn15302(const std::string& path) {
 void validate(RawProfile& r) {
     auto& p = r.points;
     if (p.y_m.size() < kMinPoints)
-        throw InputError(r.source, 0, "only " + std::to_string(p.y_m.size()) +
-                                          " profile points; at least 10 are needed");
+        throw InputError(
+            r.source, 0,
+            "only " + std::to_string(p.y_m.size()) + " profile points; at least 10 are needed");
     const bool decreasing = p.y_m.back() < p.y_m.front();
     if (decreasing) {
         std::reverse(p.y_m.begin(), p.y_m.end());
@@ -260,12 +283,15 @@ ProfileFormat profileFormatFromName(const std::string& path) {
     const std::string base = lower(p.filename().string());
     if (ext == ".prw" || ext == ".prr") return ProfileFormat::Simpack;
     if (ext == ".ban") return ProfileFormat::MiniProf;
-    if (base.rfind("ruic519", 0) == 0 || base.rfind("suic519", 0) == 0) return ProfileFormat::En15302;
-    if (ext == ".txt" || ext == ".csv" || ext == ".dat" || ext == ".prof") return ProfileFormat::Plain;
-    throw InputError(path, 0,
-                     "unknown profile format '" + ext +
-                         "': expected .prw/.prr (SIMPACK), .ban (MiniProf), RUIC519*/SUIC519* "
-                         "(EN 15302) or a plain .txt/.csv/.dat/.prof file with a convention header");
+    if (base.rfind("ruic519", 0) == 0 || base.rfind("suic519", 0) == 0)
+        return ProfileFormat::En15302;
+    if (ext == ".txt" || ext == ".csv" || ext == ".dat" || ext == ".prof")
+        return ProfileFormat::Plain;
+    throw InputError(
+        path, 0,
+        "unknown profile format '" + ext +
+            "': expected .prw/.prr (SIMPACK), .ban (MiniProf), RUIC519*/SUIC519* "
+            "(EN 15302) or a plain .txt/.csv/.dat/.prof file with a convention header");
 }
 
 RawProfile readProfilePoints(const std::string& path, ProfileFormat format) {
@@ -274,10 +300,18 @@ RawProfile readProfilePoints(const std::string& path, ProfileFormat format) {
         throw InputError(path, 0, "cannot open the profile file for reading (no such file)");
     RawProfile r;
     switch (format) {
-        case ProfileFormat::Simpack: r = readSimpack(path); break;
-        case ProfileFormat::MiniProf: r = readMiniProf(path); break;
-        case ProfileFormat::En15302: r = readEn15302(path); break;
-        default: r = readPlain(path); break;
+        case ProfileFormat::Simpack:
+            r = readSimpack(path);
+            break;
+        case ProfileFormat::MiniProf:
+            r = readMiniProf(path);
+            break;
+        case ProfileFormat::En15302:
+            r = readEn15302(path);
+            break;
+        default:
+            r = readPlain(path);
+            break;
     }
     validate(r);
     return r;
@@ -298,17 +332,32 @@ Profile profileFromPoints(const RawProfile& raw, const ProfileOptions& o) {
                                  "after canting the rail, the lateral coordinate is not monotone");
     }
     std::optional<double> gauge;
-    if (raw.kind == ProfileKind::Rail) gauge = gaugePointFromOutline(y, z, o.gaugeDepth_m, raw.source);
+    if (raw.kind == ProfileKind::Rail)
+        gauge = gaugePointFromOutline(y, z, o.gaugeDepth_m, raw.source);
     // cut the near-vertical ends
     const double maxSlope = std::tan(o.maxSlope_deg * M_PI / 180.0);
     std::size_t first = 0, last = y.size() - 1;
-    auto steep = [&](std::size_t i) { return std::fabs((z[i + 1] - z[i]) / (y[i + 1] - y[i])) > maxSlope; };
+    auto steep = [&](std::size_t i) {
+        return std::fabs((z[i + 1] - z[i]) / (y[i + 1] - y[i])) > maxSlope;
+    };
     while (first + 1 < last && steep(first)) ++first;
     while (last > first + 1 && steep(last - 1)) --last;
     if (last - first + 1 < kMinPoints)
-        throw InputError(raw.source, 0, "fewer than 10 points left after cutting the near-vertical ends");
-    std::vector<double> ys(y.begin() + static_cast<long>(first), y.begin() + static_cast<long>(last) + 1);
-    std::vector<double> zs(z.begin() + static_cast<long>(first), z.begin() + static_cast<long>(last) + 1);
+        throw InputError(raw.source, 0,
+                         "fewer than 10 points left after cutting the near-vertical ends");
+    std::vector<double> ys(y.begin() + static_cast<long>(first),
+                           y.begin() + static_cast<long>(last) + 1);
+    std::vector<double> zs(z.begin() + static_cast<long>(first),
+                           z.begin() + static_cast<long>(last) + 1);
+    // A wheel or rail cross-section is about 150 mm wide; anything beyond half a metre is a unit
+    // mistake (and would be sampled on ~1e5 nodes per metre).
+    constexpr double kMaxWidth_m = 0.5;
+    if (!(ys.back() - ys.front() <= kMaxWidth_m)) {
+        throw InputError(raw.source, 0,
+                         "the profile spans " + std::to_string((ys.back() - ys.front()) * 1e3) +
+                             " mm laterally, more than the 500 mm any wheel or rail profile has: "
+                             "check the length unit (or unit factor) of the file");
+    }
     const SmoothingSpline spline(ys, zs, o.smoothing_m);
     auto eval = [&spline](double yy) {
         ProfileSample s;
@@ -324,19 +373,22 @@ Profile profileFromPoints(const RawProfile& raw, const ProfileOptions& o) {
 Profile loadProfile(const std::string& spec, ProfileKind expected, const ProfileOptions& o) {
     const std::string l = lower(spec);
     if (l == "s1002") {
-        if (expected != ProfileKind::Wheel) throw InputError("'S1002' is a wheel profile, not a rail");
+        if (expected != ProfileKind::Wheel)
+            throw InputError("'S1002' is a wheel profile, not a rail");
         return makeS1002Profile();
     }
     if (l == "60e1" || l == "uic60") {
-        if (expected != ProfileKind::Rail) throw InputError("'60E1' is a rail profile, not a wheel");
+        if (expected != ProfileKind::Rail)
+            throw InputError("'60E1' is a rail profile, not a wheel");
         return make60E1Profile(o.railInclination, o.gaugeDepth_m);
     }
     const RawProfile raw = readProfilePoints(spec);
     if (raw.kind != expected)
-        throw InputError(spec, 0,
-                         std::string("this file holds a ") +
-                             (raw.kind == ProfileKind::Wheel ? "wheel" : "rail") + " profile, but a " +
-                             (expected == ProfileKind::Wheel ? "wheel" : "rail") + " was asked for");
+        throw InputError(
+            spec, 0,
+            std::string("this file holds a ") +
+                (raw.kind == ProfileKind::Wheel ? "wheel" : "rail") + " profile, but a " +
+                (expected == ProfileKind::Wheel ? "wheel" : "rail") + " was asked for");
     return profileFromPoints(raw, o);
 }
 
