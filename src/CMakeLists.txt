@@ -42,8 +42,13 @@ target_include_directories(bogie_core PUBLIC
 target_link_libraries(bogie_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE bogie_warnings yaml-cpp
-    SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared PkgConfig::FFTW3)
+    SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static
+    SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static PkgConfig::FFTW3)
+# SUNDIALS is linked statically and its symbols are kept out of every executable's dynamic symbol
+# table: Simbody's libSimTKmath bundles an older CPodes/N_Vector with the same N_V* names, and a
+# shared SUNDIALS 6 in the same process would capture CPodes' calls (CPodeInit aborts). Static
+# archives come before libSimTK* on the link line, so our own calls bind to SUNDIALS 6.
+target_link_options(bogie_core INTERFACE -Wl,--exclude-libs,ALL)
 
 # bogie_multibody: the Simbody model (the only library that includes Simbody; see
 # ../shared notes: -UNDEBUG via bogie_simbody).

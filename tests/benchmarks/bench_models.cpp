@@ -1,7 +1,8 @@
 // Both models side by side: simulated seconds per wall second for 10 s of straight track at
 // 130 m/s (hunting) from q1 = 1 mm, report parameters, report-equivalent table, no output files
 // (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS CVODE BDF;
-// multibody: Simbody RK Merson. Counter sim_s_per_wall_s; run ./build/tests/benchmarks/bench_models.
+// multibody: Simbody RK Merson and CPodes (BDF). Counter sim_s_per_wall_s; run
+// ./build/tests/benchmarks/bench_models.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -57,19 +58,22 @@ void BM_Reference_BDF(benchmark::State& state) {
     run(state, model, *integ);
 }
 
-void BM_Multibody_RKMerson(benchmark::State& state) {
+void multibody(benchmark::State& state, const char* solver) {
     MultibodyModel model("", params(), table());
     model.setProgram(hunting());
     SolverSettings s;
-    s.name = "rk-merson";
+    s.name = solver;
     s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
     auto integ = makeSimbodyIntegrator(model, s);
     run(state, model, *integ);
 }
+void BM_Multibody_RKMerson(benchmark::State& state) { multibody(state, "rk-merson"); }
+void BM_Multibody_CPodes(benchmark::State& state) { multibody(state, "cpodes"); }
 
 }  // namespace
 
 // Argument: -log10(rtol).
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_RKMerson)->Arg(6)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Multibody_CPodes)->Arg(6)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_MAIN();

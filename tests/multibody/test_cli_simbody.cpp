@@ -60,10 +60,10 @@ TEST(CliSimbody, BadSolverAndBadModelFileAreInputErrors) {
     bogie::test::TempDir d;
     std::string out;
     EXPECT_EQ(runCommand(kExe + " simulate " + kStraight + " --out " + d.file("a") +
-                             " --model simbody --set simbody_solver.name=cpodes -q",
+                             " --model simbody --set simbody_solver.name=verlet -q",
                          out),
               1);
-    EXPECT_THAT(out, HasSubstr("cpodes' is unavailable"));
+    EXPECT_THAT(out, HasSubstr("unknown simbody solver 'verlet'"));
     EXPECT_EQ(runCommand(kExe + " simulate " + kStraight + " --out " + d.file("b") +
                              " --model simbody --set model_file=nonexistent.urdf -q",
                          out),

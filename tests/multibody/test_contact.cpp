@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -91,8 +90,9 @@ TEST(MultibodyContact, CreepagesEqualTheReportsToFirstOrder) {
             const double size = maxCreepageDifference(ref.contacts(0, ys), ref.contacts(0, 0 * ys));
             if (s < 1.0) {
                 const double ratio = d / prev;
-                std::printf("trial %d scale %.2g: difference %.3g (creepage size %.3g), ratio %.3g\n",
-                            trial, s, d, size, ratio);
+                std::printf(
+                    "trial %d scale %.2g: difference %.3g (creepage size %.3g), ratio %.3g\n",
+                    trial, s, d, size, ratio);
                 // second order: ratio ~ 0.01 per factor 10 (allow 0.03: the table's piecewise
                 // linear columns add kinks); once both are at round-off (1e-15) stop.
                 if (d > 1e-13) {
@@ -132,15 +132,15 @@ TEST(MultibodyContact, PenetrationEqualsTheReportsToFirstOrder) {
             const double d1 = maxPenetrationDifference(mb.contacts(0, y), ref.contacts(0, y));
             const double d2 =
                 maxPenetrationDifference(mb.contacts(0, 0.1 * y), ref.contacts(0, 0.1 * y));
-            std::printf("R %g trial %d: penetration difference %.3g -> %.3g (x 0.1 mm)\n", R,
-                        trial, d1, d2);
+            std::printf("R %g trial %d: penetration difference %.3g -> %.3g (x 0.1 mm)\n", R, trial,
+                        d1, d2);
             if (R == 0) {
                 if (d1 > 1e-12) {
                     EXPECT_LT(d2 / d1, 0.03);
                 }
             } else {
-                EXPECT_LT(d1, 3e-3);   // first-order part times small y plus the constant below
-                EXPECT_LT(d2, 2e-4);   // the b/R yaw effect: <= 2e-8 m
+                EXPECT_LT(d1, 3e-3);  // first-order part times small y plus the constant below
+                EXPECT_LT(d2, 2e-4);  // the b/R yaw effect: <= 2e-8 m
             }
         }
     }
@@ -158,6 +158,32 @@ TEST(MultibodyContact, StableAt40mps) {
     EXPECT_LT(a, 0.05e-3);  // decayed to under 5 % of the initial offset
 }
 
+// Simbody's CPodes (BDF, Newton) runs in the same process as SUNDIALS 6 (linked statically with
+// hidden symbols, see src/CMakeLists.txt) and gives the same trajectory as RK Merson: 2 s at
+// 130 m/s from q1 = 1 mm (growing towards hunting), both at rtol 1e-7; the q1 histories agree to
+// 1 um (1e-3 of the ~1 mm amplitude; both solvers' local errors are ~1e-7 relative per step).
+TEST(MultibodyContact, CPodesAgreesWithRungeKuttaMerson) {
+    StateVector y0 = StateVector::Zero();
+    y0[st::q1] = 1e-3;
+    auto run = [&](const char* name) {
+        MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+        mb.setProgram(program(130));
+        auto integ = makeSimbodyIntegrator(mb, solver(name, 1e-7));
+        EXPECT_EQ(integ->name(), std::string("simbody-") + name);
+        return simulate(mb, *integ, y0, 2.0, 0.01);
+    };
+    const auto rk = run("rk-merson");
+    const auto cp = run("cpodes");
+    ASSERT_FALSE(cp->result.solverFailed) << cp->result.solverMessage;
+    ASSERT_EQ(rk->rec.t.size(), cp->rec.t.size());
+    const auto a = rk->rec.series(st::q1), b = cp->rec.series(st::q1);
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    std::printf("CPodes against RK Merson, 2 s at 130 m/s: largest q1 difference %.3g um\n",
+                worst * 1e6);
+    EXPECT_LT(worst, 1e-6);
+}
+
 // 130 m/s, from q1 = 1 mm: both models reach the hunting limit cycle; frequency over the last 2 s
 // of 10 s. The reference model hunts at about 5.7 Hz (report: just under 6 Hz).
 TEST(MultibodyContact, HuntsAt130mpsAtTheReferenceFrequency) {
@@ -173,9 +199,10 @@ TEST(MultibodyContact, HuntsAt130mpsAtTheReferenceFrequency) {
     auto runR = simulate(ref, *ri, y0, 10.0);
     const double fM = runM->frequency(st::q1, 2.0), fR = runR->frequency(st::q1, 2.0);
     const double aM = runM->amplitude(st::q1, 8, 10), aR = runR->amplitude(st::q1, 8, 10);
-    std::printf("130 m/s hunting: multibody %.4f Hz, %.3f mm; reference %.4f Hz, %.3f mm; "
-                "frequency difference %.2f %%\n",
-                fM, aM * 1e3, fR, aR * 1e3, 100 * (fM / fR - 1));
+    std::printf(
+        "130 m/s hunting: multibody %.4f Hz, %.3f mm; reference %.4f Hz, %.3f mm; "
+        "frequency difference %.2f %%\n",
+        fM, aM * 1e3, fR, aR * 1e3, 100 * (fM / fR - 1));
     EXPECT_GT(aM, 3e-3);  // grown from 1 mm to a limit cycle of several mm
     EXPECT_GT(aR, 3e-3);
     EXPECT_NEAR(fM, fR, 0.05 * fR);
@@ -253,9 +280,12 @@ TEST(MultibodyContact, CurveEquilibriumMatchesTheReferenceModel) {
     std::string text = readText(kCooperrider);
     text = std::regex_replace(text, std::regex("\\(m_f_kg/4 \\+ m_c_kg/8\\) \\* g_m_per_s2"),
                               "m_f_kg/4 * g_m_per_s2");
-    text = std::regex_replace(text, std::regex("body=\"frame\" point=\"0 (\\$\\{-?d2_m\\}) \\$\\{h2_m\\}\" mass=\"\\$\\{m_c_kg/4\\}\""),
-                              "body=\"axlebox_front\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"/>"
-                              "<carried_load name=\"x$1\" body=\"axlebox_rear\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"");
+    text = std::regex_replace(
+        text,
+        std::regex("body=\"frame\" point=\"0 (\\$\\{-?d2_m\\}) \\$\\{h2_m\\}\" "
+                   "mass=\"\\$\\{m_c_kg/4\\}\""),
+        "body=\"axlebox_front\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"/>"
+        "<carried_load name=\"x$1\" body=\"axlebox_rear\" point=\"0 $1 0\" mass=\"${m_c_kg/8}\"");
     TempDir dir;
     const std::string variant = dir.file("report-load-path.urdf");
     std::ofstream(variant) << text;
@@ -265,10 +295,14 @@ TEST(MultibodyContact, CurveEquilibriumMatchesTheReferenceModel) {
     const StateVector yv = settle(mv, *vi, 6);
 
     auto mm = [](double x) { return x * 1e3; };
-    std::printf("curve equilibrium [mm]      q1 front   q3 rear    q5 frame   (q8 car body [mrad])\n");
-    std::printf("  reference                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yr[st::q1]), mm(yr[st::q3]), mm(yr[st::q5]), mm(yr[st::q8]));
-    std::printf("  multibody                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(ym[st::q1]), mm(ym[st::q3]), mm(ym[st::q5]), mm(ym[st::q8]));
-    std::printf("  multibody, report loads  %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yv[st::q1]), mm(yv[st::q3]), mm(yv[st::q5]), mm(yv[st::q8]));
+    std::printf(
+        "curve equilibrium [mm]      q1 front   q3 rear    q5 frame   (q8 car body [mrad])\n");
+    std::printf("  reference                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yr[st::q1]),
+                mm(yr[st::q3]), mm(yr[st::q5]), mm(yr[st::q8]));
+    std::printf("  multibody                %9.4f  %9.4f  %9.4f  %9.4f\n", mm(ym[st::q1]),
+                mm(ym[st::q3]), mm(ym[st::q5]), mm(ym[st::q8]));
+    std::printf("  multibody, report loads  %9.4f  %9.4f  %9.4f  %9.4f\n", mm(yv[st::q1]),
+                mm(yv[st::q3]), mm(yv[st::q5]), mm(yv[st::q8]));
     EXPECT_NEAR(ym[st::q1], yr[st::q1], 0.5e-3);
     EXPECT_NEAR(ym[st::q3], yr[st::q3], 0.5e-3);
     EXPECT_NEAR(yv[st::q1], yr[st::q1], 0.5e-3);
@@ -338,13 +372,14 @@ double huntingRealPart(const Jacobian& J) {
 
 }  // namespace
 
-// At 120 m/s the reference model hunts (its linear critical speed is about 119 m/s) and the multibody
-// model does not yet (about 123 m/s). Row by row, the gap is explained by three places where the
-// report's equations leave out terms (docs/multibody-model.md, "Open points"):
-//  - wheelset roll rows (q11, q12): the report's F(22)/F(24) take the moment of the contact forces as
+// At 120 m/s the reference model hunts (its linear critical speed is about 119 m/s) and the
+// multibody model does not yet (about 123 m/s). Row by row, the gap is explained by three places
+// where the report's equations leave out terms (docs/multibody-model.md, "Open points"):
+//  - wheelset roll rows (q11, q12): the report's F(22)/F(24) take the moment of the contact forces
+//  as
 //    a_w times their vertical components; here the lateral creep and normal forces also act at r
-//    below the axle, roll moment r (Fy + Ny) (d(roll acceleration)/d(yaw) 15 600 against 385 1/s^2).
-//    This is most of the gap (+0.20 1/s);
+//    below the axle, roll moment r (Fy + Ny) (d(roll acceleration)/d(yaw) 15 600 against 385
+//    1/s^2). This is most of the gap (+0.20 1/s);
 //  - frame roll row (q7): the static-load geometric stiffness (-0.04 1/s);
 //  - wheelset yaw rows (q2, q4): gyroscopic coupling Iwy V/r0 (+0.007 1/s).
 // Replacing those five rows of the multibody Jacobian by the reference's reproduces the reference's
@@ -360,11 +395,13 @@ TEST(MultibodyContact, CriticalSpeedGapComesFromTheContactRollMoment) {
         return huntingRealPart(Jx);
     };
     const double rollOnly = withReferenceRows({st::q11_dot, st::q12_dot});
-    const double all = withReferenceRows(
-        {st::q11_dot, st::q12_dot, st::q7_dot, st::q2_dot, st::q4_dot});
-    std::printf("hunting eigenvalue real part at 120 m/s: multibody %.4f, reference %.4f; multibody "
-                "with the report's wheelset roll rows %.4f, also frame roll and wheelset yaw rows "
-                "%.4f 1/s\n", rm, rr, rollOnly, all);
+    const double all =
+        withReferenceRows({st::q11_dot, st::q12_dot, st::q7_dot, st::q2_dot, st::q4_dot});
+    std::printf(
+        "hunting eigenvalue real part at 120 m/s: multibody %.4f, reference %.4f; multibody "
+        "with the report's wheelset roll rows %.4f, also frame roll and wheelset yaw rows "
+        "%.4f 1/s\n",
+        rm, rr, rollOnly, all);
     EXPECT_GT(rollOnly - rm, 0.15);
     EXPECT_NEAR(all, rr, 0.002);
     EXPECT_LT(rm, 0);
@@ -397,8 +434,9 @@ TEST(MultibodyContact, RampedRunFollowsTheReferenceModel) {
     }
     const StateVector& a = rm->result.finalState;
     const StateVector& b = rr->result.finalState;
-    std::printf("ramped run at 6 s: q1 %.4f / %.4f mm, q3 %.4f / %.4f mm (multibody / reference); "
-                "largest wheelset difference after 1 s %.4f mm\n",
-                a[st::q1] * 1e3, b[st::q1] * 1e3, a[st::q3] * 1e3, b[st::q3] * 1e3, worst * 1e3);
+    std::printf(
+        "ramped run at 6 s: q1 %.4f / %.4f mm, q3 %.4f / %.4f mm (multibody / reference); "
+        "largest wheelset difference after 1 s %.4f mm\n",
+        a[st::q1] * 1e3, b[st::q1] * 1e3, a[st::q3] * 1e3, b[st::q3] * 1e3, worst * 1e3);
     EXPECT_LT(worst, 0.5e-3);
 }

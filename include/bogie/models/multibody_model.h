@@ -87,9 +87,8 @@ private:
 };
 
 /// Simbody's integrators over the full Simbody state: "rk-merson" (default), "rk3", "rk2",
-/// "semi-explicit-euler2". Accuracy = settings.rtol; max step =
-/// settings.maxStep_s. "cpodes" is refused with an explanation: Simbody's bundled CPodes and the
-/// system SUNDIALS 6 (reference model) export the same N_V* symbols and cannot share a process.
+/// "semi-explicit-euler2", "cpodes" (BDF with Newton iteration). Accuracy = settings.rtol; max
+/// step = settings.maxStep_s.
 /// A SUNDIALS name (sdirk, esdirk, bdf) selects the default with a warning in `warning`.
 /// @throws InputError for an unknown name.
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,

@@ -142,20 +142,11 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
         if (warning)
             *warning = "solver '" + kind + "' is a reference-model (SUNDIALS) solver; the simbody "
                        "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
-                       "semi-explicit-euler2)";
+                       "semi-explicit-euler2 | cpodes)";
         kind = "rk-merson";
     }
     bool known = false;
     for (const auto& n : simbodyIntegratorNames()) known = known || n == kind;
-    if (kind == "cpodes") {
-        // Measured: libSimTKmath's bundled CPodes exports the same N_V* symbols as the system
-        // SUNDIALS 6 that the reference model links; in one process the dynamic linker binds
-        // CPodes' calls to SUNDIALS 6's N_VSpace (different N_Vector ops layout) and Simbody
-        // aborts in CPodeInit (nvector_SimTK.h:84 treatAsConst). See docs/multibody-model.md.
-        throw InputError("simbody solver 'cpodes' is unavailable in this build: Simbody's CPodes "
-                         "clashes with the SUNDIALS library linked for the reference model "
-                         "(duplicate N_V* symbols); use rk-merson, rk3, rk2 or semi-explicit-euler2");
-    }
     if (!known) {
         std::string list;
         for (const auto& n : simbodyIntegratorNames()) list += (list.empty() ? "" : ", ") + n;
