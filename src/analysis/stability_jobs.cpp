@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bogie/analysis/signal.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
 #include "bogie/io/csv_writer.h"
@@ -107,13 +108,36 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         }
     }
     if (!done) {
+        TrajectoryRecorder rec;
         const SimulationResult r =
-            runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s, s.outputStep_s, nullptr);
+            runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s, s.outputStep_s, &rec);
         if (r.derailed) throw SolverError("the settling run derailed: " + r.derailmentMessage);
         if (r.solverFailed) throw SolverError("the settling run failed: " + r.solverMessage);
         p.settle_s = r.tEnd_s;
         m.model->setProgram(constantProgram(s));
-        p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
+        try {
+            p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
+        } catch (const SolverError& e) {
+            // Say what the settling run ended in: a persisting oscillation means there is no
+            // stable steady state to converge to (a limit cycle, e.g. chatter at a contact jump).
+            const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
+            const auto q1 = rec.series(st::q1);
+            const double a = halfRange(rec.t, q1, t0, t1);
+            if (!(a > 1e-6)) throw;
+            double sum = 0;
+            int n = 0;
+            for (std::size_t i = 0; i < q1.size(); ++i)
+                if (rec.t[i] >= t0) sum += q1[i], ++n;
+            const double mean = n ? sum / n : 0.0;
+            throw SolverError(
+                std::string(e.what()) +
+                ". The settling run still oscillates at its end: front wheelset q1 +-" +
+                fmt("%.3f", a * 1e3) + " mm at " +
+                fmt("%.1f", crossingFrequency(rec.t, q1, t0, t1)) + " Hz about " +
+                fmt("%.2f", mean * 1e3) +
+                " mm over the last second, so there is probably no stable steady "
+                "state here (a limit cycle)");
+        }
     }
     p.leastDamped = leastDampedHunting(
         computeModes(finiteDifferenceJacobian(*m.model, 0.0, p.equilibrium.y), bandOf(s)));
