@@ -3,6 +3,7 @@
 # For each radius: the linear critical speed from the eigenvalues (scan 20:1:200 m/s, bisection to
 # 0.01 m/s), then the nonlinear one from the hunting attractor 10 m/s above it, decelerating at
 # 0.5 m/s per s (the report's protocol).
+model: reference
 track: {radius_m: 1000, superelevation_deg: 2}
 speed_mps: 40
 end_time_s: 10

@@ -289,6 +289,8 @@ class StepWriter : public SimulationObserver {
 CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std::string& dir,
                                     bool linear, bool nonlinear, const ProgressCallback& progress) {
     CriticalSpeedsReport rep;
+    rep.json["model"] = m.model->name();
+    rep.json["integrator"] = m.integrator->name();
     if (linear) {
         const LinearCriticalReport lin =
             linearCriticalSpeed(m, s, parseRange(s.analysis.speeds, "analysis.speeds_mps"));

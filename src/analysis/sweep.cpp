@@ -40,7 +40,8 @@ nlohmann::json toJson(const SweepPoint& p) {
             {"start_speed_mps", p.startSpeed_mps},
             {"bifurcation", p.bifurcation},
             {"message", p.message},
-            {"wall_time_s", p.wall_s}};
+            {"wall_time_s", p.wall_s},
+            {"model", p.model}};
 }
 
 SweepPoint fromJson(const nlohmann::json& j) {
@@ -55,6 +56,7 @@ SweepPoint fromJson(const nlohmann::json& j) {
     p.bifurcation = j.at("bifurcation");
     p.message = j.at("message");
     p.wall_s = j.at("wall_time_s");
+    p.model = j.value("model", std::string());
     return p;
 }
 
@@ -89,8 +91,8 @@ void writeCsv(const std::string& dir, const std::map<double, SweepPoint>& points
         auto num = [](double v) { return std::isfinite(v) && v > 0 ? v : std::nan(""); };
         o << R << "," << p.superelevation_deg << "," << num(p.linear_mps) << ","
           << num(p.linearFrequency_Hz) << "," << num(p.nonlinear_mps) << ","
-          << num(p.belowThreshold_mps) << "," << code << "," << p.startSpeed_mps << ","
-          << p.wall_s << "\n";
+          << num(p.belowThreshold_mps) << "," << code << "," << p.startSpeed_mps << "," << p.wall_s
+          << "\n";
     }
     writeFileAtomically(dir + "/critical_speeds.csv", o.str());
 }
@@ -107,13 +109,15 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
     SweepPoint p;
     p.radius_m = R;
     p.superelevation_deg = sc.superelevation_deg;
+    p.model = m.model->name();
     try {
         const CriticalSpeedsReport rep = criticalSpeeds(m, sc, "", true, true);
         p.linear_mps = rep.linearFound ? rep.linearSpeed_mps : 0;
         p.linearFrequency_Hz = rep.linearFound ? rep.linearFrequency_Hz : 0;
         p.nonlinear_mps = rep.nonlinearFound ? rep.nonlinearSpeed_mps : 0;
         p.belowThreshold_mps =
-            rep.json.contains("nonlinear") && rep.json["nonlinear"].contains("below_threshold_speed_mps")
+            rep.json.contains("nonlinear") &&
+                    rep.json["nonlinear"].contains("below_threshold_speed_mps")
                 ? rep.json["nonlinear"]["below_threshold_speed_mps"].get<double>()
                 : 0.0;
         p.startSpeed_mps = rep.json.contains("nonlinear")
@@ -143,8 +147,7 @@ std::vector<std::string> sweepColumns() {
 }
 
 std::vector<SweepPoint> runCriticalSpeedSweep(
-    const SweepSettings& s,
-    const std::function<void(const SweepPoint&, int, int, bool)>& report) {
+    const SweepSettings& s, const std::function<void(const SweepPoint&, int, int, bool)>& report) {
     if (s.radii_m.empty()) throw InputError("--radii: no radius given");
     for (double R : s.radii_m) {
         if (!(R >= 100)) {
@@ -160,10 +163,25 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
     fs::create_directories(s.outDir + "/points", ec);
     if (ec) throw InputError(s.outDir, 0, "cannot create output folder (" + ec.message() + ")");
     std::map<double, SweepPoint> done = readPoints(s.outDir);
+    // Resuming must not mix models: a finished point of another model is an error.
+    {
+        const Scenario sc = loadScenario(s.scenarioPath, s.overrides);
+        const std::string model = s.model.empty() ? sc.model : s.model;
+        for (const auto& [R, p] : done) {
+            if (!p.model.empty() && p.model != model) {
+                throw InputError(pointFile(s.outDir, R), 0,
+                                 "this point was computed with the " + p.model +
+                                     " model, but the sweep runs the " + model +
+                                     " model: choose another --out folder (or remove its "
+                                     "points/ to start afresh)");
+            }
+        }
+    }
     std::vector<double> todo;
     std::vector<double> mine;
     for (std::size_t i = 0; i < s.radii_m.size(); ++i) {
-        if (static_cast<int>(i % static_cast<std::size_t>(s.shardCount)) != s.shardIndex - 1) continue;
+        if (static_cast<int>(i % static_cast<std::size_t>(s.shardCount)) != s.shardIndex - 1)
+            continue;
         mine.push_back(s.radii_m[i]);
         if (!done.count(s.radii_m[i])) todo.push_back(s.radii_m[i]);
     }
@@ -199,7 +217,8 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
     return out;
 }
 
-std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs, const std::string& outDir) {
+std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs,
+                                   const std::string& outDir) {
     std::map<double, SweepPoint> all;
     for (const auto& d : dirs) {
         if (!fs::exists(d + "/points")) {

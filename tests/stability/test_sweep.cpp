@@ -77,8 +77,7 @@ TEST(Sweep, KilledSweepResumes) {
         return n;
     };
     const auto t0 = std::chrono::steady_clock::now();
-    while (countPoints() < 1 &&
-           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    while (countPoints() < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     ::kill(pid, SIGKILL);
@@ -113,4 +112,24 @@ TEST(Sweep, BadInput) {
                          out),
               0);
     EXPECT_THAT(out, HasSubstr("--shard"));
+}
+
+// A sweep folder holds one model's points: resuming it with the other model is refused, naming
+// the point file, instead of mixing the two models' critical speeds in one table.
+TEST(Sweep, ResumingWithAnotherModelIsRefused) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000 --model reference --no-plots --out " + d.file("m"),
+                         out),
+              0)
+        << out;
+    EXPECT_THAT(bogie::test::readFile(d.file("m/points/R2000.json")),
+                HasSubstr("\"model\": \"reference\""));
+    EXPECT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000 --model simbody --no-plots --out " + d.file("m"),
+                         out),
+              1);
+    EXPECT_THAT(out, HasSubstr("R2000.json: this point was computed with the reference model, "
+                               "but the sweep runs the simbody model"));
 }

@@ -18,10 +18,10 @@ namespace bogie {
 struct SweepSettings {
     std::string scenarioPath;
     std::vector<std::string> overrides;
-    std::string model;            ///< "" = the scenario's
+    std::string model;  ///< "" = the scenario's
     std::vector<double> radii_m;
     int jobs = 1;
-    int shardIndex = 1;           ///< 1-based
+    int shardIndex = 1;  ///< 1-based
     int shardCount = 1;
     std::string outDir;
 };
@@ -32,8 +32,9 @@ struct SweepPoint {
     double linear_mps = 0, linearFrequency_Hz = 0;
     double nonlinear_mps = 0, belowThreshold_mps = 0, startSpeed_mps = 0;
     std::string bifurcation;
-    std::string message;          ///< non-empty if a speed was not found
+    std::string message;  ///< non-empty if a speed was not found
     double wall_s = 0;
+    std::string model;  ///< the model that computed it ("" in points of old sweeps)
 };
 
 /// Column names of critical_speeds.csv.
