@@ -48,7 +48,10 @@ target_link_libraries(bogie_core
 # table: Simbody's libSimTKmath bundles an older CPodes/N_Vector with the same N_V* names, and a
 # shared SUNDIALS 6 in the same process would capture CPodes' calls (CPodeInit aborts). Static
 # archives come before libSimTK* on the link line, so our own calls bind to SUNDIALS 6.
-target_link_options(bogie_core INTERFACE -Wl,--exclude-libs,ALL)
+# Only SUNDIALS' archives: hiding everything (ALL) would also hide the static sanitizer runtimes'
+# malloc/operator new, which shared libraries must see (clang's ASan then reports bad-free).
+target_link_options(bogie_core INTERFACE
+  "LINKER:--exclude-libs,libsundials_arkode.a:libsundials_cvode.a:libsundials_nvecserial.a:libsundials_sunlinsoldense.a:libsundials_sunmatrixdense.a")
 
 # bogie_multibody: the Simbody model (the only library that includes Simbody; see
 # ../shared notes: -UNDEBUG via bogie_simbody).
