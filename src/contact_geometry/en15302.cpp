@@ -14,11 +14,20 @@ std::string path(const std::string& dir, const std::string& file) {
     return dir.empty() || dir.back() == '/' ? dir + file : dir + "/" + file;
 }
 
-std::ifstream open(const std::string& p) {
+/// Calls `row(stream, line number)` for every non-blank line of the file `p`.
+template <typename Row>
+void forEachDataLine(const std::string& p, Row&& row) {
     std::ifstream in(p);
     if (!in)
         throw InputError(p, 0, "cannot open the EN 15302 reference file (is the folder right?)");
-    return in;
+    std::string line;
+    int ln = 0;
+    while (std::getline(in, line)) {
+        ++ln;
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        std::istringstream is(line);
+        row(is, ln);
+    }
 }
 
 std::string profileFile(const std::string& dir, char letter) {
@@ -42,41 +51,29 @@ const std::vector<En15302Case>& en15302Cases() {
 
 std::vector<En15302Reference> readEn15302Reference(const std::string& dir, const En15302Case& c) {
     const std::string p = path(dir, "ben_" + c.name + ".dat");
-    std::ifstream in = open(p);
     std::vector<En15302Reference> out;
-    std::string line;
-    int ln = 0;
-    while (std::getline(in, line)) {
-        ++ln;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        std::istringstream is(line);
+    forEachDataLine(p, [&](std::istringstream& is, int ln) {
         double a, k, u, l, uw, lw;
         if (!(is >> a >> k >> u >> l >> uw >> lw) || !std::isfinite(a) || !std::isfinite(k))
             throw InputError(p, ln,
                              "expected six numbers: amplitude [mm], tan(gamma_e), upper, lower, "
                              "upper and lower of the wide band");
         out.push_back({a * 1e-3, k, u, l, uw, lw});
-    }
+    });
     if (out.empty()) throw InputError(p, 0, "no reference values");
     return out;
 }
 
 DeltaRFunction readEn15302DeltaR(const std::string& dir, const En15302Case& c) {
     const std::string p = path(dir, "dr_ce_" + c.name + ".dat");
-    std::ifstream in = open(p);
     std::vector<double> y, dr;
-    std::string line;
-    int ln = 0;
-    while (std::getline(in, line)) {
-        ++ln;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        std::istringstream is(line);
+    forEachDataLine(p, [&](std::istringstream& is, int ln) {
         double v;
         if (!(is >> v) || !std::isfinite(v))
             throw InputError(p, ln, "expected one delta r value [mm]");
         y.push_back((c.drFirstY_mm + 0.1 * static_cast<double>(y.size())) * 1e-3);
         dr.push_back(v * 1e-3);
-    }
+    });
     return DeltaRFunction(y, dr, p);
 }
 
