@@ -30,6 +30,11 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(SUNDIALS REQUIRED)
+# Debian's SUNDIALS export makes the static dense linear solver depend on the *shared* dense matrix
+# library, which exports its own N_V* copies; loaded (as in the sanitizer build), it captures the
+# calls of Simbody's bundled CPodes again. Link the static one (see src/CMakeLists.txt).
+set_property(TARGET SUNDIALS::sunlinsoldense_static
+             PROPERTY INTERFACE_LINK_LIBRARIES "m;SUNDIALS::sunmatrixdense_static")
 find_package(Simbody REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)   # no version: urdfdom 3.0.1 ships no version file
 find_package(PkgConfig REQUIRED)
