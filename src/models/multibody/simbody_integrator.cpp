@@ -18,7 +18,7 @@ namespace {
 bool isSundialsName(const std::string& n) { return n == "sdirk" || n == "esdirk" || n == "bdf"; }
 
 class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
-public:
+  public:
     SimbodyIntegratorImpl(MultibodyModel& model, const SolverSettings& settings,
                           const std::string& kind)
         : m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
@@ -28,12 +28,16 @@ public:
     void initialize(double t0, const StateVector& y0) override {
         using namespace SimTK;
         const SimTK::MultibodySystem& sys = *m_impl.system;
-        if (m_kind == "rk-merson") m_integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
-        else if (m_kind == "rk3") m_integ = std::make_unique<RungeKutta3Integrator>(sys);
-        else if (m_kind == "rk2") m_integ = std::make_unique<RungeKutta2Integrator>(sys);
+        if (m_kind == "rk-merson")
+            m_integ = std::make_unique<RungeKuttaMersonIntegrator>(sys);
+        else if (m_kind == "rk3")
+            m_integ = std::make_unique<RungeKutta3Integrator>(sys);
+        else if (m_kind == "rk2")
+            m_integ = std::make_unique<RungeKutta2Integrator>(sys);
         else if (m_kind == "semi-explicit-euler2")
             m_integ = std::make_unique<SemiExplicitEuler2Integrator>(sys);
-        else m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
+        else
+            m_integ = std::make_unique<CPodesIntegrator>(sys, CPodes::BDF, CPodes::Newton);
         m_integ->setAccuracy(m_settings.rtol);
         if (m_settings.maxStep_s > 0) m_integ->setMaximumStepSize(m_settings.maxStep_s);
         m_integ->setReturnEveryInternalStep(m_kind != "cpodes");
@@ -57,10 +61,10 @@ public:
                     throw SolverError("simbody integrator: more than solver.max_steps steps");
                 const Integrator::SuccessfulStepStatus st = m_integ->stepTo(tOut);
                 if (st == Integrator::EndOfSimulation)
-                    throw SolverError("simbody integrator: end of simulation at t = " +
-                                      std::to_string(m_integ->getTime()) + " s: " +
-                                      Integrator::getTerminationReasonString(
-                                          m_integ->getTerminationReason()));
+                    throw SolverError(
+                        "simbody integrator: end of simulation at t = " +
+                        std::to_string(m_integ->getTime()) + " s: " +
+                        Integrator::getTerminationReasonString(m_integ->getTerminationReason()));
                 m_impl.checkDerailment(m_integ->getState());
             }
         } catch (const DerailmentError&) {
@@ -115,22 +119,22 @@ public:
         return it->second.mob.getOneQ(m_integ->getState(), it->second.k);
     }
 
-private:
+  private:
     mb::Impl& m_impl;
     SolverSettings m_settings;
     std::string m_kind;
     std::unique_ptr<SimTK::Integrator> m_integ;
-    std::vector<double> m_spinAngles;   ///< at the last advanceTo (kept over a restart)
+    std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
     long m_steps0 = 0;
 };
 
 }  // namespace
 
 std::vector<std::string> simbodyIntegratorNames() {
-    // Measured on straight track at 130 m/s (docs/multibody-model.md): rk-merson, rk3 and rk2 agree;
-    // semi-explicit-euler2 is within 0.6 % in hunting frequency. Simbody's RK Feldberg (decays to the
-    // centred state at rtol 1e-5) and Verlet (derails at 1e-4) were unreliable here and are not
-    // offered.
+    // Measured on straight track at 130 m/s (docs/multibody-model.md): rk-merson, rk3 and rk2
+    // agree; semi-explicit-euler2 is within 0.6 % in hunting frequency. Simbody's RK Feldberg
+    // (decays to the centred state at rtol 1e-5) and Verlet (derails at 1e-4) were unreliable here
+    // and are not offered.
     return {"rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
 }
 
@@ -140,7 +144,8 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
     std::string kind = settings.name.empty() ? "rk-merson" : settings.name;
     if (isSundialsName(kind)) {
         if (warning)
-            *warning = "solver '" + kind + "' is a reference-model (SUNDIALS) solver; the simbody "
+            *warning = "solver '" + kind +
+                       "' is a reference-model (SUNDIALS) solver; the simbody "
                        "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
                        "semi-explicit-euler2 | cpodes)";
         kind = "rk-merson";
@@ -157,7 +162,10 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
 
 void registerMultibodyModel() {
     registerModelBuilder("simbody", [](const Scenario& s, ModelSetup& m) {
-        auto model = std::make_unique<MultibodyModel>(s.modelFile, m.parameters, m.table);
+        MultibodyModel::Options options;
+        options.interpolation =
+            s.tableInterpolation == "cubic" ? Interpolation::Cubic : Interpolation::Linear;
+        auto model = std::make_unique<MultibodyModel>(s.modelFile, m.parameters, m.table, options);
         model->setProgram(s.program());
         std::string warning;
         m.integrator = makeSimbodyIntegrator(*model, s.solver, &warning);
