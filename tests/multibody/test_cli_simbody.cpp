@@ -70,3 +70,25 @@ TEST(CliSimbody, BadSolverAndBadModelFileAreInputErrors) {
               1);
     EXPECT_THAT(out, HasSubstr("model file 'nonexistent.urdf' not found"));
 }
+
+// A model file with a degree of freedom beyond the report's 30 states
+// (models/cooperrider-absorber.urdf): `simulate` writes its value and rate as named columns; an
+// analysis on the 30 report states refuses it with exit status 1 and says why.
+TEST(CliSimbody, ExtraDegreeOfFreedomRunsInSimulationsOnly) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " simulate " + kStraight + " --out " + d.file("sim") +
+                             " --model simbody --set model_file=cooperrider-absorber"
+                             " --set end_time_s=0.2 -q",
+                         out),
+              0)
+        << out;
+    const auto lines = bogie::test::readLines(d.file("sim/states.csv"));
+    ASSERT_GE(lines.size(), 3u);
+    EXPECT_THAT(lines.front(), HasSubstr(",spin_r_rad,absorber_y,absorber_y_dot"));
+    EXPECT_EQ(runCommand(kExe + " eigen " + kStraight + " --out " + d.file("eig") +
+                             " --model simbody --set model_file=cooperrider-absorber -q",
+                         out),
+              1);
+    EXPECT_THAT(out, HasSubstr("beyond the report's 30 states (absorber_y)"));
+}

@@ -158,35 +158,37 @@ TEST(MultibodyModelFile, YawDamperVariantLoadsAndRunsWithoutCodeChanges) {
 }
 
 TEST(MultibodyModelFile, MalformedXmlIsAnErrorWithTheLine) {
-    const std::string e = loadError(replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>",
-                                                "<link name=\"frame_lat\">"));
+    const std::string e = loadError(
+        replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>", "<link name=\"frame_lat\">"));
     EXPECT_THAT(e, HasSubstr("malformed XML"));
     EXPECT_THAT(e, HasSubstr("bad.urdf:"));
 }
 
 TEST(MultibodyModelFile, UnknownElementIsAnErrorNamingIt) {
-    const std::string e = loadError(replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>",
-                                                "<link name=\"frame_lat\"/><yaw_dampr name=\"x\"/>"));
+    const std::string e =
+        loadError(replaceOnce(cooperrider(), "<link name=\"frame_lat\"/>",
+                              "<link name=\"frame_lat\"/><yaw_dampr name=\"x\"/>"));
     EXPECT_THAT(e, HasSubstr("unknown element <yaw_dampr>"));
 }
 
 TEST(MultibodyModelFile, MissingMassIsAnErrorNamingTheLink) {
-    const std::string e =
-        loadError(replaceOnce(cooperrider(), "<mass value=\"${m_f_kg}\"/>", ""));
+    const std::string e = loadError(replaceOnce(cooperrider(), "<mass value=\"${m_f_kg}\"/>", ""));
     EXPECT_THAT(e, HasSubstr("<link name=\"frame\">: <inertial> without <mass"));
 }
 
 TEST(MultibodyModelFile, JointToMissingLinkIsAnErrorNamingTheJoint) {
-    const std::string e = loadError(replaceOnce(
-        cooperrider(), "<parent link=\"frame_rolled\"/>", "<parent link=\"frame_roled\"/>"));
-    EXPECT_THAT(e, HasSubstr("<joint name=\"frame_pitch\">: parent link 'frame_roled' does not exist"));
+    const std::string e = loadError(replaceOnce(cooperrider(), "<parent link=\"frame_rolled\"/>",
+                                                "<parent link=\"frame_roled\"/>"));
+    EXPECT_THAT(
+        e, HasSubstr("<joint name=\"frame_pitch\">: parent link 'frame_roled' does not exist"));
 }
 
 TEST(MultibodyModelFile, CycleIsAnError) {
-    // frame_lat's parent becomes frame (its own descendant): frame_lat -> ... -> frame -> frame_lat.
-    const std::string e = loadError(replaceOnce(
-        cooperrider(), "<parent link=\"track\"/> <child link=\"frame_lat\"/>",
-        "<parent link=\"frame\"/> <child link=\"frame_lat\"/>"));
+    // frame_lat's parent becomes frame (its own descendant): frame_lat -> ... -> frame ->
+    // frame_lat.
+    const std::string e =
+        loadError(replaceOnce(cooperrider(), "<parent link=\"track\"/> <child link=\"frame_lat\"/>",
+                              "<parent link=\"frame\"/> <child link=\"frame_lat\"/>"));
     EXPECT_THAT(e, HasSubstr("cycle"));
 }
 
@@ -199,16 +201,20 @@ TEST(MultibodyModelFile, SecondParentIsAnError) {
 }
 
 TEST(MultibodyModelFile, SuspensionElementErrorsNameTheElement) {
-    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "body2=\"carbody\" point2=\"0 ${d2_m}",
-                                      "body2=\"car_body\" point2=\"0 ${d2_m}")),
-                HasSubstr("<spring_damper name=\"secondary_left\">: body2 'car_body' is not a link"));
-    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "stiffness=\"${k6_N_m_per_rad}\"", "")),
-                HasSubstr("<torsion_spring_damper name=\"secondary_yaw\">: missing attribute 'stiffness'"));
-    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "axis=\"0 0 1\"\n", "axis=\"0 0 1\" stifness=\"1\"\n")),
+    EXPECT_THAT(
+        loadError(replaceOnce(cooperrider(), "body2=\"carbody\" point2=\"0 ${d2_m}",
+                              "body2=\"car_body\" point2=\"0 ${d2_m}")),
+        HasSubstr("<spring_damper name=\"secondary_left\">: body2 'car_body' is not a link"));
+    EXPECT_THAT(
+        loadError(replaceOnce(cooperrider(), "stiffness=\"${k6_N_m_per_rad}\"", "")),
+        HasSubstr("<torsion_spring_damper name=\"secondary_yaw\">: missing attribute 'stiffness'"));
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "axis=\"0 0 1\"\n",
+                                      "axis=\"0 0 1\" stifness=\"1\"\n")),
                 HasSubstr("unknown attribute 'stifness'"));
     EXPECT_THAT(loadError(replaceOnce(cooperrider(), "${k1_N_per_m}", "${k1_N_per_mm}")),
                 HasSubstr("unknown parameter key 'k1_N_per_mm'"));
-    EXPECT_THAT(loadError(replaceOnce(cooperrider(), "<coordinate state=\"q8\" joint=\"carbody_roll\"/>", "")),
+    EXPECT_THAT(loadError(replaceOnce(cooperrider(),
+                                      "<coordinate state=\"q8\" joint=\"carbody_roll\"/>", "")),
                 HasSubstr("<joint name=\"carbody_roll\">: its coordinate is not mapped"));
 }
 
@@ -225,8 +231,8 @@ TEST(MultibodyModelFile, MasslessTerminalLinkIsAnError) {
 // stack overflow.
 TEST(MultibodyModelFile, FuzzFindingsAreInputErrors) {
     const BogieParameters& p = reportParameters();
-    EXPECT_THROW(evaluateModelExpression(".", p), InputError);        // std::stod threw here
-    EXPECT_THROW(evaluateModelExpression("1e999", p), InputError);    // out of range
+    EXPECT_THROW(evaluateModelExpression(".", p), InputError);      // std::stod threw here
+    EXPECT_THROW(evaluateModelExpression("1e999", p), InputError);  // out of range
     EXPECT_THROW(evaluateModelExpression(std::string(100000, '-') + "1", p), InputError);
     EXPECT_THROW(evaluateModelExpression(std::string(100000, '(') + "1", p), InputError);
     EXPECT_DOUBLE_EQ(evaluateModelExpression("--1", p), 1.0);
@@ -239,4 +245,64 @@ TEST(MultibodyModelFile, FuzzFindingsAreInputErrors) {
             ADD_FAILURE() << e.path() << ": " << ex.what();
         }
     }
+}
+
+namespace {
+// models/cooperrider-absorber.urdf: the Cooperrider model plus a lateral vibration absorber on the
+// frame, 1 kg on a 1e4 N/m spring (100 rad/s), damping ratio 0.3, along the frame's own y axis: a
+// degree of freedom beyond the report's 30 states, added by the model file alone.
+const std::string kAbsorber = kModels + "/cooperrider-absorber.urdf";
+std::string withAbsorber() { return readText(kAbsorber); }
+}  // namespace
+
+// Settled in the R = 1000 m, 2 deg curve at 30 m/s, the absorber sits where its spring balances
+// the lateral acceleration along the frame's y axis: x = m (V^2/R cos(phi) - g sin(phi)) / k =
+// 5.567e-5 m outwards (+y in a right-hand curve), with phi the superelevation plus the frame's
+// own roll q7 (about 1 mrad, 2 % of the result). Tolerance 0.5 % (0.14 % seen): after 4 s the
+// lightly damped car-body roll mode (0.22 Hz) still moves the frame a little. The extra
+// coordinate is written as two
+// columns (value and rate); the 30-state interface refuses it with a message that says why.
+TEST(MultibodyModelFile, ExtraDegreeOfFreedomFromTheModelFileAlone) {
+    MultibodyModel m(kAbsorber, reportParameters(), reportTable());
+    EXPECT_EQ(m.numFreeMobilities(), 17);
+    EXPECT_EQ(m.extraColumns(), (std::vector<std::string>{"spin_f_rad", "spin_r_rad", "absorber_y",
+                                                          "absorber_y_dot"}));
+    const double V = 30, R = 1000, phi = 2 * M_PI / 180;
+    m.setProgram(program(V, R, phi));
+    auto integ = makeSimbodyIntegrator(m, solver("rk-merson", 1e-7));
+    auto run = simulate(m, *integ, StateVector::Zero(), 4.0, 0.01);
+    ASSERT_FALSE(run->result.derailed);
+    double x = 0, xdot = 1;
+    for (const auto& [name, value] : integ->extraOutputs()) {
+        if (name == "absorber_y") x = value;
+        if (name == "absorber_y_dot") xdot = value;
+    }
+    const double g = reportParameters().g_m_per_s2;
+    // The frame's y axis is the track's, rolled by the frame roll q7 (positive q7 lifts the left).
+    const double tilt = phi + run->result.finalState[st::q7];
+    const double expected = (V * V / R * std::cos(tilt) - g * std::sin(tilt)) / 1e4;
+    std::printf("absorber in the curve: %.6g m (expected %.6g m; frame roll %.4g mrad)\n", x,
+                expected, run->result.finalState[st::q7] * 1e3);
+    EXPECT_NEAR(x, expected, 5e-3 * expected);
+    EXPECT_LT(std::fabs(xdot), 1e-5);
+    StateVector ydot;
+    try {
+        m.rhs(0, StateVector::Zero(), ydot);
+        ADD_FAILURE() << "rhs() must refuse a model with extra degrees of freedom";
+    } catch (const InputError& e) {
+        EXPECT_THAT(e.what(), HasSubstr("1 degree(s) of freedom beyond the report's 30 states "
+                                        "(absorber_y)"));
+    }
+}
+
+TEST(MultibodyModelFile, CoordinateNeedsEitherStateOrExtra) {
+    const std::string both = replaceOnce(cooperrider(), "<coordinate state=\"q1\" joint",
+                                         "<coordinate state=\"q1\" extra=\"x\" joint");
+    EXPECT_THAT(loadError(both), HasSubstr("give either state="));
+    const std::string neither =
+        replaceOnce(cooperrider(), "<coordinate state=\"q1\" joint", "<coordinate joint");
+    EXPECT_THAT(loadError(neither), HasSubstr("give either state="));
+    const std::string badName =
+        replaceOnce(withAbsorber(), "extra=\"absorber_y\"", "extra=\"a,b\"");
+    EXPECT_THAT(loadError(badName), HasSubstr("use letters, digits and _"));
 }

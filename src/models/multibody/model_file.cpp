@@ -6,14 +6,14 @@
 #ifndef TIXML_USE_STL
 #define TIXML_USE_STL
 #endif
-#include <tinyxml.h>
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cctype>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -37,7 +37,7 @@ int lineOf(const std::string& text, std::size_t pos) {
 // Recursive-descent evaluator: expr = term {(+|-) term}; term = factor {(*|/) factor};
 // factor = [+|-] factor | number | key | ( expr ).
 class ExpressionParser {
-public:
+  public:
     ExpressionParser(const std::string& s, const BogieParameters& p) : m_s(s), m_p(p) {}
     double parse() {
         const double v = expr();
@@ -46,7 +46,7 @@ public:
         return v;
     }
 
-private:
+  private:
     void skip() {
         while (m_i < m_s.size() && std::isspace(static_cast<unsigned char>(m_s[m_i]))) ++m_i;
     }
@@ -129,14 +129,15 @@ private:
     const std::string& m_s;
     const BogieParameters& m_p;
     std::size_t m_i = 0;
-    int m_depth = 0;   ///< nesting of parentheses and unary signs (bounded: no stack overflow)
+    int m_depth = 0;  ///< nesting of parentheses and unary signs (bounded: no stack overflow)
 };
 
 // Collects urdfdom's console_bridge messages so they can go into our error message.
 class CaptureHandler : public console_bridge::OutputHandler {
-public:
+  public:
     void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+            messages += (messages.empty() ? "" : "; ") + text;
     }
     std::string messages;
 };
@@ -159,8 +160,8 @@ struct Ctx {
             if (!ok) {
                 std::string list;
                 for (const char* k : allowed) list += std::string(list.empty() ? "" : ", ") + k;
-                fail(e, elementName(e) + ": unknown attribute '" + a->Name() + "' (allowed: " +
-                            list + ")");
+                fail(e, elementName(e) + ": unknown attribute '" + a->Name() +
+                            "' (allowed: " + list + ")");
             }
         }
     }
@@ -199,15 +200,16 @@ struct Ctx {
         std::string rest;
         if (!(in >> x[0] >> x[1] >> x[2]) || (in >> rest) || !std::isfinite(x[0]) ||
             !std::isfinite(x[1]) || !std::isfinite(x[2]))
-            fail(e, elementName(e) + ": attribute '" + key + "' = '" + v +
-                        "' is not three numbers");
+            fail(e,
+                 elementName(e) + ": attribute '" + key + "' = '" + v + "' is not three numbers");
         return x;
     }
     bool flag(const TiXmlElement* e, const char* key) const {
         const std::string v = text(e, key, false, "false");
         if (v == "true") return true;
         if (v == "false") return false;
-        fail(e, elementName(e) + ": attribute '" + key + "' must be true or false, not '" + v + "'");
+        fail(e,
+             elementName(e) + ": attribute '" + key + "' must be true or false, not '" + v + "'");
     }
 };
 
@@ -283,7 +285,11 @@ void requireValidUtf8(const std::string& text, const std::string& path) {
         const unsigned char c = static_cast<unsigned char>(text[i]);
         if (c == '\n') ++line;
         if (c == 0) throw InputError(path, line, "NUL byte in the model file (not a text file?)");
-        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        std::size_t n = c < 0x80           ? 1
+                        : (c >> 5) == 0x6  ? 2
+                        : (c >> 4) == 0xE  ? 3
+                        : (c >> 3) == 0x1E ? 4
+                                           : 0;
         bool ok = n > 0 && i + n <= text.size();
         for (std::size_t k = 1; ok && k < n; ++k) {
             ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
@@ -318,7 +324,10 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
     m.path = path;
     // Pass 1 (TinyXML): names of links and joints, tree structure, inertial mass; unknown elements.
     std::map<std::string, int> linkLine;
-    struct J { std::string name, parent, child; int line; };
+    struct J {
+        std::string name, parent, child;
+        int line;
+    };
     std::vector<J> js;
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string tag = e->Value();
@@ -357,13 +366,13 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
     std::map<std::string, std::string> parentOf;
     for (const J& j : js) {
         if (!linkLine.count(j.parent))
-            throw InputError(path, j.line,
-                             "<joint name=\"" + j.name + "\">: parent link '" + j.parent +
-                                 "' does not exist");
+            throw InputError(
+                path, j.line,
+                "<joint name=\"" + j.name + "\">: parent link '" + j.parent + "' does not exist");
         if (!linkLine.count(j.child))
-            throw InputError(path, j.line,
-                             "<joint name=\"" + j.name + "\">: child link '" + j.child +
-                                 "' does not exist");
+            throw InputError(
+                path, j.line,
+                "<joint name=\"" + j.name + "\">: child link '" + j.child + "' does not exist");
         if (parentOf.count(j.child))
             throw InputError(path, j.line,
                              "<joint name=\"" + j.name + "\">: link '" + j.child +
@@ -379,8 +388,10 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
             l = it->second;
             if (l == j.child)
                 throw InputError(path, j.line,
-                                 "<joint name=\"" + j.name + "\">: the joints form a cycle "
-                                 "through link '" + j.child + "' (the model must be a tree)");
+                                 "<joint name=\"" + j.name +
+                                     "\">: the joints form a cycle "
+                                     "through link '" +
+                                     j.child + "' (the model must be a tree)");
         }
     }
 
@@ -416,8 +427,9 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
             k.iyz = l->inertial->iyz;
             if (!(k.mass_kg > 0))
                 throw InputError(path, linkLine[name],
-                                 "<link name=\"" + name + "\">: mass must be positive (omit "
-                                 "<inertial> for a massless intermediate link)");
+                                 "<link name=\"" + name +
+                                     "\">: mass must be positive (omit "
+                                     "<inertial> for a massless intermediate link)");
             // The principal moments of a rigid body: finite, non-negative, and each at most the
             // sum of the other two (the triangle inequality; Simbody would throw otherwise).
             const double I[3] = {k.ixx, k.iyy, k.izz};
@@ -456,18 +468,26 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
         for (const J& jj : js)
             if (jj.name == name) line = jj.line;
         switch (j->type) {
-            case urdf::Joint::PRISMATIC: k.type = JointType::Prismatic; break;
+            case urdf::Joint::PRISMATIC:
+                k.type = JointType::Prismatic;
+                break;
             case urdf::Joint::REVOLUTE:
-            case urdf::Joint::CONTINUOUS: k.type = JointType::Revolute; break;
-            case urdf::Joint::FIXED: k.type = JointType::Fixed; break;
+            case urdf::Joint::CONTINUOUS:
+                k.type = JointType::Revolute;
+                break;
+            case urdf::Joint::FIXED:
+                k.type = JointType::Fixed;
+                break;
             default:
-                throw InputError(path, line,
-                                 "<joint name=\"" + name + "\">: joint type not supported "
-                                 "(use prismatic, revolute, continuous or fixed through massless "
-                                 "links)");
+                throw InputError(
+                    path, line,
+                    "<joint name=\"" + name +
+                        "\">: joint type not supported "
+                        "(use prismatic, revolute, continuous or fixed through massless "
+                        "links)");
         }
-        const double n = std::sqrt(k.axis[0] * k.axis[0] + k.axis[1] * k.axis[1] +
-                                   k.axis[2] * k.axis[2]);
+        const double n =
+            std::sqrt(k.axis[0] * k.axis[0] + k.axis[1] * k.axis[1] + k.axis[2] * k.axis[2]);
         if (k.type != JointType::Fixed && !(n > 0))
             throw InputError(path, line, "<joint name=\"" + name + "\">: zero axis");
         m.joints[name] = k;
@@ -505,14 +525,17 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
             for (const auto& [n, j] : m.joints) {
                 if (j.child != t.link) continue;
                 ok = j.parent == m.root && j.type == JointType::Fixed && j.xyz_m[1] == 0 &&
-                     j.xyz_m[2] == 0 && j.rpy_rad[0] == 0 && j.rpy_rad[1] == 0 &&
-                     j.rpy_rad[2] == 0;
+                     j.xyz_m[2] == 0 && j.rpy_rad[0] == 0 && j.rpy_rad[1] == 0 && j.rpy_rad[2] == 0;
                 t.x_m = j.xyz_m[0];
             }
             if (!ok)
-                c.fail(e, "<track_frame link=\"" + t.link + "\">: a local track frame must be "
-                          "joined to the root link '" + m.root + "' by a fixed joint with origin "
-                          "xyz=\"X 0 0\" rpy=\"0 0 0\" (X: its distance ahead along the track)");
+                c.fail(e,
+                       "<track_frame link=\"" + t.link +
+                           "\">: a local track frame must be "
+                           "joined to the root link '" +
+                           m.root +
+                           "' by a fixed joint with origin "
+                           "xyz=\"X 0 0\" rpy=\"0 0 0\" (X: its distance ahead along the track)");
             m.trackFrames.push_back(t);
         } else if (tag == "spring_damper") {
             c.onlyAttributes(e, {"name", "body1", "point1", "body2", "point2", "stiffness",
@@ -564,37 +587,51 @@ ModelFile parseModelText(const std::string& raw, const std::string& path,
             w.line = e->Row();
             m.contacts.push_back(w);
         } else if (tag == "coordinate") {
-            c.onlyAttributes(e, {"state", "joint", "yaw_relative_to_centre"});
+            c.onlyAttributes(e, {"state", "extra", "joint", "yaw_relative_to_centre"});
             Coordinate k;
-            k.state = c.text(e, "state");
+            k.state = c.text(e, "state", false);
+            k.extra = c.text(e, "extra", false);
+            if (k.state.empty() == k.extra.empty())
+                c.fail(e,
+                       "<coordinate>: give either state=\"q1..q14|beta_f|beta_r\" (a report "
+                       "state) or extra=\"NAME\" (a degree of freedom beyond the report's)");
+            if (!k.extra.empty() &&
+                k.extra.find_first_not_of(
+                    "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                    std::string::npos)
+                c.fail(e, "<coordinate extra=\"" + k.extra +
+                              "\">: the name becomes a CSV column: use letters, digits and _");
             k.joint = c.text(e, "joint");
             k.yawRelativeToCentre = c.flag(e, "yaw_relative_to_centre");
             k.line = e->Row();
+            const std::string label =
+                k.state.empty() ? "extra=\"" + k.extra + "\"" : "state=\"" + k.state + "\"";
             if (!m.joints.count(k.joint))
-                c.fail(e, "<coordinate state=\"" + k.state + "\">: joint '" + k.joint +
+                c.fail(e, "<coordinate " + label + ">: joint '" + k.joint +
                               "' is not a joint of the model");
             if (m.joints[k.joint].type == JointType::Fixed)
-                c.fail(e, "<coordinate state=\"" + k.state + "\">: joint '" + k.joint +
-                              "' is fixed");
+                c.fail(e, "<coordinate " + label + ">: joint '" + k.joint + "' is fixed");
             m.coordinates.push_back(k);
         }
     }
     for (const auto& t : m.trackFrames) {
         if (!m.links[t.link].massless)
-            throw InputError(path, t.line, "track frame link '" + t.link +
-                                               "' must be massless (no <inertial>)");
+            throw InputError(path, t.line,
+                             "track frame link '" + t.link + "' must be massless (no <inertial>)");
     }
     for (const auto& w : m.contacts) {
         if (!m.trackFrame(w.track))
-            throw InputError(path, w.line, "<wheel_rail_contact name=\"" + w.name + "\">: track '" +
-                                               w.track + "' is not a <track_frame>");
+            throw InputError(path, w.line,
+                             "<wheel_rail_contact name=\"" + w.name + "\">: track '" + w.track +
+                                 "' is not a <track_frame>");
     }
     // Massless terminal links give NaN accelerations in Simbody 3.7 (no error): refuse them.
     for (const auto& [n, l] : m.links) {
         if (l.massless && l.childJoints.empty() && !m.trackFrame(n))
             throw InputError(path, linkLine[n],
-                             "<link name=\"" + n + "\">: a massless link must not be terminal "
-                             "(Simbody gives NaN accelerations); give it an <inertial>");
+                             "<link name=\"" + n +
+                                 "\">: a massless link must not be terminal "
+                                 "(Simbody gives NaN accelerations); give it an <inertial>");
     }
     return m;
 }
@@ -610,7 +647,8 @@ ModelFile readModelFile(const std::string& path, const BogieParameters& p) {
 std::string resolveModelPath(const std::string& nameOrPath) {
     if (nameOrPath.empty()) return modelsDir() + "/cooperrider.urdf";
     if (fileExists(nameOrPath)) return nameOrPath;
-    for (const std::string& c : {modelsDir() + "/" + nameOrPath, modelsDir() + "/" + nameOrPath + ".urdf"})
+    for (const std::string& c :
+         {modelsDir() + "/" + nameOrPath, modelsDir() + "/" + nameOrPath + ".urdf"})
         if (fileExists(c)) return c;
     // "models/x.urdf" relative to the source tree
     const std::string base = modelsDir() + "/../" + nameOrPath;

@@ -25,10 +25,10 @@ using Vec3d = std::array<double, 3>;
 
 struct Link {
     std::string name;
-    bool massless = true;         ///< no <inertial>
+    bool massless = true;  ///< no <inertial>
     double mass_kg = 0;
-    Vec3d com_m{0, 0, 0};         ///< centre of mass in the link frame
-    Vec3d comRpy_rad{0, 0, 0};    ///< orientation of the inertia frame
+    Vec3d com_m{0, 0, 0};       ///< centre of mass in the link frame
+    Vec3d comRpy_rad{0, 0, 0};  ///< orientation of the inertia frame
     double ixx = 0, iyy = 0, izz = 0, ixy = 0, ixz = 0, iyz = 0;  ///< about the CoM [kg m^2]
     std::vector<std::string> childJoints;
 };
@@ -40,12 +40,12 @@ struct Joint {
     JointType type = JointType::Fixed;
     std::string parent, child;
     Vec3d xyz_m{0, 0, 0}, rpy_rad{0, 0, 0};  ///< joint frame in the parent link frame
-    Vec3d axis{1, 0, 0};                      ///< unit axis in the joint frame
+    Vec3d axis{1, 0, 0};                     ///< unit axis in the joint frame
 };
 
 struct TrackFrame {
     std::string link;
-    double x_m = 0;   ///< distance ahead of the root track frame, along the track
+    double x_m = 0;  ///< distance ahead of the root track frame, along the track
     int line = 0;
 };
 
@@ -60,7 +60,7 @@ struct SpringDamper {
 struct TorsionSpringDamper {
     std::string name;
     std::string body1, body2;
-    Vec3d axis{0, 0, 1};   ///< in body1's frame
+    Vec3d axis{0, 0, 1};  ///< in body1's frame
     double stiffness = 0, damping = 0;
     int line = 0;
 };
@@ -70,22 +70,23 @@ struct CarriedLoad {
     std::string body;
     Vec3d point{0, 0, 0};
     double mass_kg = 0;
-    std::string track;       ///< track frame whose lateral acceleration is used (centrifugal)
+    std::string track;  ///< track frame whose lateral acceleration is used (centrifugal)
     bool centrifugal = false;
     int line = 0;
 };
 
 struct WheelRailContact {
-    std::string name;          ///< "front" or "rear"
-    std::string wheelset;      ///< spinning body
-    std::string axleBox;       ///< non-spinning body with the wheelset's yaw and roll
-    std::string track;         ///< its local track frame
+    std::string name;      ///< "front" or "rear"
+    std::string wheelset;  ///< spinning body
+    std::string axleBox;   ///< non-spinning body with the wheelset's yaw and roll
+    std::string track;     ///< its local track frame
     double nominalRadius_m = 0;
     int line = 0;
 };
 
 struct Coordinate {
-    std::string state;   ///< report state q1..q14, beta_f, beta_r
+    std::string state;  ///< report state q1..q14, beta_f, beta_r ("" for an extra coordinate)
+    std::string extra;  ///< name of a degree of freedom beyond the report's ("" for a report one)
     std::string joint;
     bool yawRelativeToCentre = false;  ///< add the heading of the joint's local track frame
     int line = 0;
@@ -93,9 +94,9 @@ struct Coordinate {
 
 struct ModelFile {
     std::string path;
-    std::string root;    ///< root link = the bogie-centre track frame
+    std::string root;  ///< root link = the bogie-centre track frame
     std::map<std::string, Link> links;
-    std::vector<std::string> linkOrder;   ///< file order
+    std::vector<std::string> linkOrder;  ///< file order
     std::map<std::string, Joint> joints;
     std::vector<std::string> jointOrder;  ///< parents before children
     std::vector<TrackFrame> trackFrames;  ///< includes the root (x = 0)

@@ -29,7 +29,7 @@ struct Shared {
     std::shared_ptr<const RsgeoTable> table;
     MultibodyModel::Options options;
     double g = 0;
-    mutable ContactOutput lastContacts{};   ///< contact quantities of the last evaluation
+    mutable ContactOutput lastContacts{};  ///< contact quantities of the last evaluation
 };
 
 struct SpringEl {
@@ -51,17 +51,27 @@ struct LoadEl {
 struct ContactEl {
     SimTK::MobilizedBody wheelset, axleBox, track;
     double r0 = 0;
-    int index = 0;   ///< 0 front, 1 rear
+    int index = 0;  ///< 0 front, 1 rear
 };
 
 /// One report coordinate carried by one joint.
 struct CoordMap {
-    int stateIndex = 0;     ///< listing index of q_k (its rate is stateIndex + 1) or of beta
+    int stateIndex = 0;  ///< listing index of q_k (its rate is stateIndex + 1) or of beta
     bool isBeta = false;
     SimTK::QIndex qi;
     SimTK::UIndex ui;
     double yawOffsetX = 0;  ///< x of the joint's local track frame (yaw relative to the centre)
     std::string joint;
+};
+
+/// A degree of freedom beyond the report's 30 states (model file <coordinate extra="NAME">): it
+/// lives only in the Simbody state; its last values (from the integrator) are kept so that
+/// evaluations from the 30 report states (contact outputs) see it where the run left it.
+struct ExtraCoord {
+    std::string name;
+    SimTK::QIndex qi;
+    SimTK::UIndex ui;
+    double q = 0, u = 0;  ///< current value [m or rad] and rate [m/s or rad/s]
 };
 
 /// The mobilizer that carries a model-file joint, and which of its coordinates.
@@ -74,17 +84,18 @@ struct Impl {
     std::string path;
     Shared shared;
     mbfile::ModelFile file;
-    bool curved = false;   ///< track frames built for a curve (arc offsets) or straight track
+    bool curved = false;  ///< track frames built for a curve (arc offsets) or straight track
     std::unique_ptr<SimTK::MultibodySystem> system;
     std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter;
     std::unique_ptr<SimTK::GeneralForceSubsystem> forces;
-    SimTK::State state;   ///< work state of rhs() and friends
+    SimTK::State state;  ///< work state of rhs() and friends
     SimTK::MobilizedBody level;
-    std::vector<SimTK::MobilizedBody> trackMobods;   ///< prescribed track-frame mobilizers
-    std::map<std::string, SimTK::MobilizedBody> bodyOf;   ///< by link name
-    std::map<std::string, JointRef> jointMobod;   ///< by joint name
+    std::vector<SimTK::MobilizedBody> trackMobods;       ///< prescribed track-frame mobilizers
+    std::map<std::string, SimTK::MobilizedBody> bodyOf;  ///< by link name
+    std::map<std::string, JointRef> jointMobod;          ///< by joint name
     std::vector<std::string> massive;
     std::vector<CoordMap> coords;
+    std::vector<ExtraCoord> extras;
     std::string spinJoint[2];
     bool contactIndex[2] = {false, false};
     SimTK::MobilizedBody contactAxleBox[2], contactTrack[2];

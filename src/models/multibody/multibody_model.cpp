@@ -45,7 +45,7 @@ namespace {
 // (It reads its own heading through the matter subsystem: a MobilizedBody handle held here would
 // be a reference cycle, mobilizer -> motion -> handle, and leak the system.)
 class PathMotion : public Motion::Custom::Implementation {
-public:
+  public:
     PathMotion(const Shared* sh, const SimbodyMatterSubsystem* matter, MobilizedBodyIndex ix)
         : m_sh(sh), m_matter(matter), m_ix(ix) {}
     Motion::Level getLevel(const State&) const override { return Motion::Velocity; }
@@ -67,7 +67,7 @@ public:
         udot[2] = k.Vdot * std::sin(th) + k.V * std::cos(th) * thd;
     }
 
-private:
+  private:
     const Shared* m_sh;
     const SimbodyMatterSubsystem* m_matter;
     MobilizedBodyIndex m_ix;
@@ -84,7 +84,7 @@ Vec3 localOffset(double x, double kappa) {
 
 // Local track frame offset on the arc: Planar (q = rotation, x, y), position prescribed.
 class OffsetMotion : public Motion::Custom::Implementation {
-public:
+  public:
     OffsetMotion(const Shared* sh, double x) : m_sh(sh), m_x(x) {}
     Motion::Level getLevel(const State&) const override { return Motion::Position; }
     void calcPrescribedPosition(const State& s, int nq, Real* q) const override {
@@ -103,10 +103,8 @@ public:
         for (int i = 0; i < 3; ++i) qdd[i] = v[i];
     }
 
-private:
-    Vec3 at(double t) const {
-        return localOffset(m_x, trackKinematics(m_sh->program, t).kappa);
-    }
+  private:
+    Vec3 at(double t) const { return localOffset(m_x, trackKinematics(m_sh->program, t).kappa); }
     // Only a radius ramp moves the offset; its rate is tiny (x^2 kappa_dot / 2), central
     // differences in time are exact enough (h = 1e-3 s, the pose is smooth in t).
     Vec3 derivative(double t, int order) const {
@@ -121,7 +119,7 @@ private:
 
 // Superelevation: Pin about the track x axis, position prescribed phi(t).
 class RollMotion : public Motion::Custom::Implementation {
-public:
+  public:
     explicit RollMotion(const Shared* sh) : m_sh(sh) {}
     Motion::Level getLevel(const State&) const override { return Motion::Position; }
     void calcPrescribedPosition(const State& s, int, Real* q) const override {
@@ -132,7 +130,7 @@ public:
     }
     void calcPrescribedPositionDotDot(const State&, int, Real* qdd) const override { qdd[0] = 0; }
 
-private:
+  private:
     const Shared* m_sh;
 };
 
@@ -142,10 +140,12 @@ Vec3 toVec3(const mbfile::Vec3d& v) { return Vec3(v[0], v[1], v[2]); }
 // and carried loads. Forces act on the two bodies at the same spatial point (body2's attachment
 // point), which makes the element exactly conservative (see docs/multibody-model.md).
 class SuspensionForce : public Force::Custom::Implementation {
-public:
+  public:
     SuspensionForce(const Shared* sh, std::vector<SpringEl> springs,
                     std::vector<TorsionEl> torsions, std::vector<LoadEl> loads)
-        : m_sh(sh), m_springs(std::move(springs)), m_torsions(std::move(torsions)),
+        : m_sh(sh),
+          m_springs(std::move(springs)),
+          m_torsions(std::move(torsions)),
           m_loads(std::move(loads)) {}
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
@@ -172,8 +172,8 @@ public:
             const Rotation& R1 = e.b1.getBodyRotation(s);
             const Vec3 axisG = R1 * e.axis;
             const double th = angle(s, e);
-            const double thd = dot(e.b2.getBodyAngularVelocity(s) - e.b1.getBodyAngularVelocity(s),
-                                   axisG);
+            const double thd =
+                dot(e.b2.getBodyAngularVelocity(s) - e.b1.getBodyAngularVelocity(s), axisG);
             const double tau = -e.k * th - (damp ? e.c * thd : 0.0);
             e.b2.applyBodyTorque(s, tau * axisG, bodyForces);
             e.b1.applyBodyTorque(s, -tau * axisG, bodyForces);
@@ -189,10 +189,11 @@ public:
         const bool loads = m_sh->options.staticLoads;
         Real pe = 0;
         for (const SpringEl& e : m_springs) {
-            const Vec3 d = ~e.b1.getBodyRotation(s) *
-                           (e.b2.findStationLocationInGround(s, e.point2) -
-                            e.b1.findStationLocationInGround(s, e.point1));
-            for (int i = 0; i < 3; ++i) pe += 0.5 * e.k[i] * d[i] * d[i] - (loads ? e.f0[i] * d[i] : 0.0);
+            const Vec3 d =
+                ~e.b1.getBodyRotation(s) * (e.b2.findStationLocationInGround(s, e.point2) -
+                                            e.b1.findStationLocationInGround(s, e.point1));
+            for (int i = 0; i < 3; ++i)
+                pe += 0.5 * e.k[i] * d[i] * d[i] - (loads ? e.f0[i] * d[i] : 0.0);
         }
         for (const TorsionEl& e : m_torsions) {
             const double th = angle(s, e);
@@ -205,7 +206,7 @@ public:
         return pe;
     }
 
-private:
+  private:
     static double angle(const State& s, const TorsionEl& e) {
         const Rotation Rrel = ~e.b1.getBodyRotation(s) * e.b2.getBodyRotation(s);
         const Vec4 aa = Rrel.convertRotationToAngleAxis();
@@ -229,7 +230,7 @@ private:
 // penetration, Hertz normal force, creepages from the slip velocity, SHE, forces at the contact
 // points. The last evaluation's contact quantities are kept for output.
 class WheelRailForce : public Force::Custom::Implementation {
-public:
+  public:
     WheelRailForce(Shared* sh, std::vector<ContactEl> contacts)
         : m_sh(sh), m_contacts(std::move(contacts)) {}
 
@@ -301,7 +302,7 @@ public:
     }
     Real calcPotentialEnergy(const State&) const override { return 0; }
 
-private:
+  private:
     Shared* m_sh;
     std::vector<ContactEl> m_contacts;
 };
@@ -345,7 +346,8 @@ void Impl::build(const mbfile::ModelFile& f) {
     MobilizedBody centreRoll;
     for (const auto& tf : f.trackFrames) {
         if (tf.x_m == 0) {
-            centreRoll = MobilizedBody::Pin(level, Transform(zToX), Body::Massless(), Transform(zToX));
+            centreRoll =
+                MobilizedBody::Pin(level, Transform(zToX), Body::Massless(), Transform(zToX));
             Motion::Custom(centreRoll, new RollMotion(&shared));
             trackMobods.push_back(centreRoll);
         }
@@ -356,9 +358,8 @@ void Impl::build(const mbfile::ModelFile& f) {
             continue;
         }
         if (!curved) {
-            bodyOf[tf.link] =
-                MobilizedBody::Weld(centreRoll, Transform(Vec3(tf.x_m, 0, 0)), Body::Massless(),
-                                    Transform());
+            bodyOf[tf.link] = MobilizedBody::Weld(centreRoll, Transform(Vec3(tf.x_m, 0, 0)),
+                                                  Body::Massless(), Transform());
             continue;
         }
         MobilizedBody::Planar off(level, Body::Massless());
@@ -454,8 +455,7 @@ void Impl::build(const mbfile::ModelFile& f) {
         bodyOf[child] = mob;
     }
     // Forces.
-    if (shared.options.staticLoads)
-        Force::Gravity(*forces, *matter, -ZAxis, shared.g);
+    if (shared.options.staticLoads) Force::Gravity(*forces, *matter, -ZAxis, shared.g);
     std::vector<SpringEl> springs;
     for (const auto& e : f.springs)
         springs.push_back({bodyOf.at(e.body1), bodyOf.at(e.body2), toVec3(e.point1),
@@ -491,12 +491,30 @@ void Impl::build(const mbfile::ModelFile& f) {
 
     // Map of the report states.
     std::map<std::string, bool> mapped;
+    std::vector<ExtraCoord> oldExtras;
+    oldExtras.swap(extras);
     for (const auto& c : f.coordinates) {
+        if (!c.extra.empty()) {
+            if (mapped.count(c.joint))
+                throw InputError(f.path, c.line,
+                                 "<coordinate>: joint '" + c.joint + "' mapped twice");
+            mapped[c.joint] = true;
+            const JointRef& jr = jointMobod.at(c.joint);
+            ExtraCoord x;
+            x.name = c.extra;
+            x.qi = QIndex(jr.mob.getFirstQIndex(state) + jr.k);
+            x.ui = UIndex(jr.mob.getFirstUIndex(state) + jr.k);
+            for (const ExtraCoord& o : oldExtras)  // a rebuild (straight <-> curve) keeps values
+                if (o.name == x.name) x.q = o.q, x.u = o.u;
+            extras.push_back(x);
+            continue;
+        }
         const int idx = stateIndex(c.state);
         if (idx < 0 || (idx % 2 == 1 && idx < st::beta_f))
             throw InputError(f.path, c.line,
-                             "<coordinate state=\"" + c.state + "\">: not a report coordinate "
-                             "(q1..q14, beta_f, beta_r)");
+                             "<coordinate state=\"" + c.state +
+                                 "\">: not a report coordinate "
+                                 "(q1..q14, beta_f, beta_r)");
         if (mapped.count(c.joint))
             throw InputError(f.path, c.line, "<coordinate>: joint '" + c.joint + "' mapped twice");
         mapped[c.joint] = true;
@@ -514,10 +532,18 @@ void Impl::build(const mbfile::ModelFile& f) {
     for (const auto& [jn, jr] : jointMobod) {
         if (!mapped.count(jn))
             throw InputError(f.path, 0,
-                             "<joint name=\"" + jn + "\">: its coordinate is not mapped to a "
-                             "report state (add <coordinate state=... joint=\"" + jn + "\"/>)");
+                             "<joint name=\"" + jn +
+                                 "\">: its coordinate is not mapped to a "
+                                 "report state (add <coordinate state=... joint=\"" +
+                                 jn + "\"/>)");
     }
     numFree = static_cast<int>(jointMobod.size());
+    std::map<std::string, bool> names;
+    for (const ExtraCoord& x : extras) {
+        if (names[x.name])
+            throw InputError(f.path, 0, "<coordinate extra=\"" + x.name + "\">: name used twice");
+        names[x.name] = true;
+    }
 }
 
 void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
@@ -533,6 +559,10 @@ void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
             state.updQ()[c.qi] = y[c.stateIndex] - gam;
             state.updU()[c.ui] = y[c.stateIndex + 1] - gamd;
         }
+    }
+    for (const ExtraCoord& x : extras) {
+        state.updQ()[x.qi] = x.q;
+        state.updU()[x.ui] = x.u;
     }
     system->prescribe(state);
 }
@@ -571,8 +601,8 @@ void Impl::checkDerailment(const State& s) const {
     for (int i = 0; i < 2; ++i) {
         if (!contactIndex[i]) continue;
         system->realize(s, Stage::Position);
-        const Transform X_TA = ~contactTrack[i].getBodyTransform(s) *
-                               contactAxleBox[i].getBodyTransform(s);
+        const Transform X_TA =
+            ~contactTrack[i].getBodyTransform(s) * contactAxleBox[i].getBodyTransform(s);
         const double y = X_TA.p()[1];
         if (!(std::abs(y) < limit)) {
             const char* name = i == 0 ? "front" : "rear";
@@ -634,8 +664,17 @@ double MultibodyModel::derailmentLimit_m() const {
                            : std::numeric_limits<double>::infinity();
 }
 
-
 void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
+    if (!m->extras.empty()) {
+        std::string names;
+        for (const auto& x : m->extras) names += (names.empty() ? "" : ", ") + x.name;
+        throw InputError(m->path, 0,
+                         "the model adds " + std::to_string(m->extras.size()) +
+                             " degree(s) of freedom beyond the report's 30 states (" + names +
+                             "): it runs in time simulations (bogie simulate, --model simbody); "
+                             "equilibria, eigenvalues, critical speeds and comparisons need the "
+                             "30 report states");
+    }
     if (m->shared.table && (m->contactIndex[0] || m->contactIndex[1]))
         checkWheelsetsInTable(t, y, derailmentLimit_m());
     m->setState(t, y, true);
@@ -678,6 +717,10 @@ std::vector<std::string> MultibodyModel::extraColumns() const {
     std::vector<std::string> c;
     if (!m->spinJoint[0].empty()) c.push_back("spin_f_rad");
     if (!m->spinJoint[1].empty()) c.push_back("spin_r_rad");
+    for (const auto& x : m->extras) {
+        c.push_back(x.name);
+        c.push_back(x.name + "_dot");
+    }
     return c;
 }
 

@@ -44,6 +44,9 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         m_integ->setAllowInterpolation(true);
         // Keep the spin angles of an earlier run (restart); zero on the first start.
         const std::vector<double> spin = m_spinAngles;
+        if (!m_started)  // a first start: the extra coordinates from rest at zero
+            for (auto& x : m_impl.extras) x.q = x.u = 0;
+        m_started = true;
         m_impl.setState(t0, y0, true);
         std::size_t k = 0;
         for (const auto& c : m_impl.coords)
@@ -76,6 +79,10 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
                               std::to_string(m_integ->getTime()) + " s: " + e.what());
         }
         const State& s = m_integ->getState();
+        for (auto& x : m_impl.extras) {
+            x.q = s.getQ()[x.qi];
+            x.u = s.getU()[x.ui];
+        }
         m_spinAngles.clear();
         for (const auto& c : m_impl.coords)
             if (c.isBeta) m_spinAngles.push_back(s.getQ()[c.qi]);
@@ -104,6 +111,10 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             if (m_impl.spinJoint[i].empty()) continue;
             out.emplace_back(names[i], jointQ(m_impl.spinJoint[i]));
         }
+        for (const auto& x : m_impl.extras) {
+            out.emplace_back(x.name, m_integ->getState().getQ()[x.qi]);
+            out.emplace_back(x.name + "_dot", m_integ->getState().getU()[x.ui]);
+        }
         return out;
     }
 
@@ -125,6 +136,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
     std::string m_kind;
     std::unique_ptr<SimTK::Integrator> m_integ;
     std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
+    bool m_started = false;            ///< initialize() ran before (extras are then kept)
     long m_steps0 = 0;
 };
 
