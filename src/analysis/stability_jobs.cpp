@@ -336,53 +336,36 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
     StateVector y0 = initialState(s);
     if (y0.isZero()) y0[st::q1] = 1e-3;  // a 1 mm kick to reach the attractor
     std::unique_ptr<DecelerationWriter> writer;
-    if (!dir.empty()) {
-        OperatingProgram p;
-        p.start = ns.start;
-        p.speedRate_mps2 = ns.rate_mps2;
-        writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
-    }
-    NonlinearCriticalResult nl =
-        findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(), progress);
-    // Without a given start speed, a start 10 m/s above the linear critical speed may derail in a
-    // curve: retry closer to it (3 m/s, then 1 m/s above).
-    if (!s.analysis.startSpeed_mps && rep.linearFound) {
-        for (double above : {3.0, 1.0}) {
-            if (!nl.deceleration.derailed || nl.huntingAtStart) break;
-            rep.lines.push_back("note: derailed on the attractor at " +
-                                fmt("%.2f", ns.start.speed_mps) + " m/s; starting " +
-                                fmt("%.0f", above) + " m/s above the linear critical speed");
-            ns.start.speed_mps = rep.linearSpeed_mps + above;
-            if (writer) {
-                OperatingProgram p;
-                p.start = ns.start;
-                p.speedRate_mps2 = ns.rate_mps2;
-                writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
-            }
-            nl =
-                findNonlinearCriticalSpeed(*m.model, *m.integrator, y0, ns, writer.get(), progress);
+    // One search from y at ns.start, into a fresh deceleration.csv.
+    auto search = [&](const StateVector& y) {
+        if (!dir.empty()) {
+            OperatingProgram p;
+            p.start = ns.start;
+            p.speedRate_mps2 = ns.rate_mps2;
+            writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
         }
-        // In sharp curves the attractor above the linear critical speed can run into flange
-        // contact even 1 m/s above it (Fig. 5.21, R = 800-1100 m). A subcritical bifurcation has
-        // its hunting attractor below the linear critical speed too: start there, with a kick
-        // large enough (5 mm) to leave the stable equilibrium's basin.
-        for (double below : {2.0, 8.0, 20.0}) {
+        return findNonlinearCriticalSpeed(*m.model, *m.integrator, y, ns, writer.get(), progress);
+    };
+    NonlinearCriticalResult nl = search(y0);
+    // Without a given start speed, a start 10 m/s above the linear critical speed may derail in a
+    // curve: retry closer to it (3 m/s, then 1 m/s above). In sharp curves the attractor above the
+    // linear critical speed can run into flange contact even 1 m/s above it (Fig. 5.21,
+    // R = 800-1100 m). A subcritical bifurcation has its hunting attractor below the linear
+    // critical speed too: then start there (2, 8, 20 m/s below), with a kick large enough (5 mm)
+    // to leave the stable equilibrium's basin.
+    if (!s.analysis.startSpeed_mps && rep.linearFound) {
+        for (double offset : {3.0, 1.0, -2.0, -8.0, -20.0}) {
             if (!nl.deceleration.derailed || nl.huntingAtStart) break;
+            const bool below = offset < 0;
             rep.lines.push_back("note: derailed on the attractor at " +
                                 fmt("%.2f", ns.start.speed_mps) + " m/s; starting " +
-                                fmt("%.0f", below) +
-                                " m/s below the linear critical speed with q1(0) = 5 mm");
-            ns.start.speed_mps = rep.linearSpeed_mps - below;
-            StateVector kicked = y0;
-            kicked[st::q1] = std::max(kicked[st::q1], 5e-3);
-            if (writer) {
-                OperatingProgram p;
-                p.start = ns.start;
-                p.speedRate_mps2 = ns.rate_mps2;
-                writer = std::make_unique<DecelerationWriter>(dir + "/deceleration.csv", p);
-            }
-            nl = findNonlinearCriticalSpeed(*m.model, *m.integrator, kicked, ns, writer.get(),
-                                            progress);
+                                fmt("%.0f", std::abs(offset)) +
+                                (below ? " m/s below the linear critical speed with q1(0) = 5 mm"
+                                       : " m/s above the linear critical speed"));
+            ns.start.speed_mps = rep.linearSpeed_mps + offset;
+            StateVector y = y0;
+            if (below) y[st::q1] = std::max(y[st::q1], 5e-3);
+            nl = search(y);
         }
     }
     if (writer) writer->m_csv.flush();
