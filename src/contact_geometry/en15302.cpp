@@ -89,15 +89,19 @@ TrackSetup en15302Setup(const En15302Case& c) {
     return s;
 }
 
-std::vector<ContactPosition> en15302ContactSearch(const std::string& dir, const En15302Case& c) {
-    const Profile left = loadProfile(profileFile(dir, c.wheelLeft), ProfileKind::Wheel);
-    const Profile right = loadProfile(profileFile(dir, c.wheelRight), ProfileKind::Wheel);
-    const Profile rail = loadProfile(path(dir, "SUIC519A.dat"), ProfileKind::Rail);
+LateralGrid en15302Grid() {
     LateralGrid g;
     g.yMin_m = -0.009;
     g.yMax_m = 0.009;
     g.step_m = 1e-4;
-    return WheelsetOnTrack(left, right, rail, en15302Setup(c)).solveGrid(g);
+    return g;
+}
+
+std::vector<ContactPosition> en15302ContactSearch(const std::string& dir, const En15302Case& c) {
+    const Profile left = loadProfile(profileFile(dir, c.wheelLeft), ProfileKind::Wheel);
+    const Profile right = loadProfile(profileFile(dir, c.wheelRight), ProfileKind::Wheel);
+    const Profile rail = loadProfile(path(dir, "SUIC519A.dat"), ProfileKind::Rail);
+    return WheelsetOnTrack(left, right, rail, en15302Setup(c)).solveGrid(en15302Grid());
 }
 
 std::vector<En15302Row> runEn15302Case(const std::string& dir, const En15302Case& c) {

@@ -97,7 +97,8 @@ TEST(Conicity, En15302OwnContactSearchWithinTolerance) {
             const bool e3Jump =
                 c.name == "E3" && ((a_mm > 2.45 && a_mm < 2.75) || (a_mm > 6.65 && a_mm < 6.95));
             if (e3Jump) {
-                EXPECT_FALSE(r.contactSearchInBand) << "E3 at " << a_mm << " mm: now in the band; "
+                EXPECT_FALSE(r.contactSearchInBand) << "E3 at " << a_mm
+                                                    << " mm: now in the band; "
                                                        "update the test and README.md";
                 EXPECT_TRUE(r.contactSearchInWideBand) << "E3 at " << a_mm << " mm";
                 ++wide;
@@ -122,11 +123,8 @@ TEST(Conicity, En15302WithRollFlangeContactComesEarly) {
     const Profile rail = loadProfile(kEn + "SUIC519A.dat", ProfileKind::Rail);
     TrackSetup s = en15302Setup(c);
     s.withRoll = true;
-    LateralGrid g;
-    g.yMin_m = -0.009;
-    g.yMax_m = 0.009;
-    g.step_m = 1e-4;
-    const DeltaRFunction dr = DeltaRFunction::fromPositions(WheelsetOnTrack(a, a, rail, s).solveGrid(g));
+    const DeltaRFunction dr =
+        DeltaRFunction::fromPositions(WheelsetOnTrack(a, a, rail, s).solveGrid(en15302Grid()));
     const auto ref = readEn15302Reference(kEn, c);
     const auto at = [&](double a_mm) {
         for (const auto& r : ref)

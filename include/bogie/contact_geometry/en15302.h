@@ -55,8 +55,10 @@ DeltaRFunction readEn15302DeltaR(const std::string& dir, const En15302Case& c);
 
 /// The case's set-up (see the file comment).
 TrackSetup en15302Setup(const En15302Case& c);
-/// Our contact search on the reference profiles in `dir`, y from -9 to 9 mm on the reference delta
-/// r's own 0.1 mm grid (so a contact jump is smeared over one grid step, as in the reference).
+/// y from -9 to 9 mm on the reference delta r's own 0.1 mm grid (so a contact jump is smeared
+/// over one grid step, as in the reference).
+LateralGrid en15302Grid();
+/// Our contact search on the reference profiles in `dir`, on en15302Grid().
 std::vector<ContactPosition> en15302ContactSearch(const std::string& dir, const En15302Case& c);
 
 /// One amplitude of one case: the reference, ours from the reference delta r, ours from our own
