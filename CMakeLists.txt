@@ -67,6 +67,11 @@ endif()
 if(BOGIE_EIGEN_NAN_INIT)
   add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_NAN)
 endif()
+# Eigen's own range and size asserts are what NDEBUG would have switched off; EIGEN_NO_DEBUG does
+# that alone. Simbody's headers use no Eigen, and every translation unit gets the same definition,
+# so no class layout differs between them. Release only: the sanitizer and RelWithDebInfo builds
+# keep the asserts.
+add_compile_definitions($<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
 
 # Simbody ABI guard (see above): consumers of Simbody get -UNDEBUG explicitly as well.
 add_library(bogie_simbody INTERFACE)

@@ -262,7 +262,20 @@ CriticalSpeedResult findLinearCriticalSpeed(BogieModel& model, const OperatingPo
             const Mode* before = branchMode(r.scan[j - 1], md.branch);
             if (!before || before->lambda.real() >= 0) continue;
             const bool main = crossing && j == *crossing && md.branch == r.huntingBranch;
-            HuntingCrossing c = bisect(j, md);
+            HuntingCrossing c;
+            try {
+                c = bisect(j, md);
+            } catch (const SolverError& err) {
+                // A later branch's crossing in a range where the equilibrium is hard to follow
+                // (flange contact in a sharp curve): say so and keep the rest of the analysis.
+                if (main) throw;
+                std::ostringstream msg;
+                msg << "hunting branch " << md.branch << " becomes unstable between "
+                    << r.scan[j - 1].speed_mps << " and " << r.scan[j].speed_mps
+                    << " m/s, not bisected (" << err.what() << ")";
+                r.otherCrossings.push_back(msg.str());
+                continue;
+            }
             c.branch = md.branch;
             if (main) {
                 r.found = true;

@@ -30,6 +30,13 @@ struct CallbackData {
     std::string otherError;
     std::string solverMessage;  ///< last message of the SUNDIALS error handler
     long rhsCount = 0;
+    /// Evaluations that left the contact table in the current output interval. A trial step may
+    /// overshoot now and then; many mean the motion itself is at the table's edge, and the solver,
+    /// retrying ever smaller steps, would creep towards it without end (measured: s1002-60e1 table
+    /// at 130 m/s, atol of rates 1e-7, millions of steps within 1 ms). Past the limit below, the
+    /// derailment is final.
+    int derailedEvaluations = 0;
+    static constexpr int maxDerailedEvaluations = 50;
 };
 
 // SUNDIALS prints its errors to stderr by default; keep the last one for our own message instead.
@@ -49,7 +56,8 @@ int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
         if (!d->work.allFinite()) return 1;  // recoverable: the solver retries with a smaller step
     } catch (const DerailmentError& e) {
         d->derailment = e;
-        return 1;  // recoverable: a trial step may overshoot; persistent failure is derailment
+        // recoverable: a trial step may overshoot; persistent failure is derailment
+        return ++d->derailedEvaluations > CallbackData::maxDerailedEvaluations ? -1 : 1;
     } catch (const SolverError& e) {
         d->otherError = e.what();
         return 1;  // recoverable (NaN in a trial stage); persistent failure ends the run
@@ -178,6 +186,7 @@ class SundialsIntegrator : public TimeIntegrator {
 
     const StateVector& advanceTo(double tOut) override {
         sunrealtype tReached = m_t;
+        m_data.derailedEvaluations = 0;
         const int flag = m_kind == Kind::Bdf
                              ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
                              : ARKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL);

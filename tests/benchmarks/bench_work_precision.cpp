@@ -171,11 +171,12 @@ void writeOutputs(const std::string& dir) {
     {
         // columns: 1 study, 2 model, 3 solver, 4 label, 5 rtol, 6 atol, 7 rate_scale_per_s,
         // 8 wall_s, 9 steps, 10 amplitude_m, 11 frequency_Hz, 12 critical_speed_mps,
-        // 13 amplitude_rel_error, 14 frequency_rel_error, 15 critical_speed_error_mps
-        CsvWriter w(
-            csv, {"study", "model", "solver", "label", "rtol", "atol", "rate_scale_per_s", "wall_s",
-                  "steps", "amplitude_m", "frequency_Hz", "critical_speed_mps",
-                  "amplitude_rel_error", "frequency_rel_error", "critical_speed_error_mps"});
+        // 13 amplitude_rel_error, 14 frequency_rel_error, 15 critical_speed_error_mps,
+        // 16 tight (1: the tight-tolerance run the others are compared with)
+        CsvWriter w(csv, {"study", "model", "solver", "label", "rtol", "atol", "rate_scale_per_s",
+                          "wall_s", "steps", "amplitude_m", "frequency_Hz", "critical_speed_mps",
+                          "amplitude_rel_error", "frequency_rel_error", "critical_speed_error_mps",
+                          "tight"});
         for (const Result& r : g_results) {
             const Result* t = truthOf(r);
             const double nan = std::nan("");
@@ -187,40 +188,44 @@ void writeOutputs(const std::string& dir) {
                  cyc ? r.amplitude_m : nan, cyc ? r.frequency_Hz : nan, cyc ? nan : r.critical_mps,
                  t && cyc && !r.c.truth ? rel(r.amplitude_m, t->amplitude_m) : nan,
                  t && cyc && !r.c.truth ? rel(r.frequency_Hz, t->frequency_Hz) : nan,
-                 t && !cyc && !r.c.truth ? std::abs(r.critical_mps - t->critical_mps) : nan});
+                 t && !cyc && !r.c.truth ? std::abs(r.critical_mps - t->critical_mps) : nan,
+                 r.c.truth ? 1.0 : 0.0});
         }
     }
     if (!gnuplotAvailable()) return;
-    // one series per model and solver: the points of its tolerances
+    // one series per model, solver and rate scale: the points of its tolerances
     std::vector<PlotSeries> amp, freq, crit;
-    std::vector<std::pair<std::string, std::string>> groups;
-    for (const Config& c : configs())
-        if (!c.truth) {
-            const std::pair<std::string, std::string> g{
-                c.model + " " + c.solver + (c.rateScale != 1 ? " rate x300" : ""), c.solver};
-            bool seen = false;
-            for (const auto& x : groups) seen = seen || x.first == g.first;
-            if (!seen) groups.push_back(g);
-        }
-    for (const auto& [name, solver] : groups) {
-        const bool scaled = name.find("rate x") != std::string::npos;
-        const std::string model = name.substr(0, name.find(' '));
-        const std::string select = "(strcol(1) eq 'cycle' && strcol(2) eq '" + model +
-                                   "' && strcol(3) eq '" + solver + "' && $7 " +
-                                   (scaled ? "> 1" : "== 1") + ")";
-        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, "linespoints pt 7"});
-        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, "linespoints pt 7"});
+    auto seriesName = [](const Config& c) {
+        return c.model + " " + c.solver +
+               (c.rateScale != 1 ? " rate x" + std::to_string(static_cast<int>(c.rateScale))
+                                 : std::string()) +
+               (c.truth ? " (tight: the reference)" : "");
+    };
+    auto selectOf = [](const std::string& study, const Config& c) {
+        char rs[32];
+        std::snprintf(rs, sizeof rs, "%g", c.rateScale);
+        return "(strcol(1) eq '" + study + "' && strcol(2) eq '" + c.model + "' && strcol(3) eq '" +
+               c.solver + "' && abs($7 - " + rs + ") < 1e-9" +
+               (c.truth ? " && $16 == 1" : " && $16 == 0") + ")";
+    };
+    for (const Config& c : configs()) {
+        if (c.truth) continue;  // its error is zero by definition
+        bool seen = false;
+        for (const auto& x : amp) seen = seen || x.title == seriesName(c);
+        if (seen) continue;
+        const std::string select = selectOf("cycle", c);
+        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", seriesName(c), "linespoints pt 7"});
+        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", seriesName(c), "linespoints pt 7"});
     }
-    for (const std::string model : {"reference", "multibody"})
-        for (const std::string k : {"== 1", "> 1"}) {
-            if (model == "multibody" && k == "> 1") continue;
-            const std::string select =
-                "(strcol(1) eq 'nonlinear' && strcol(2) eq '" + model + "' && $7 " + k + ")";
-            crit.push_back({csv, "(" + select + " ? $8 : 1/0):15",
-                            model + (model == "reference" ? " bdf" : " rk-merson") +
-                                (k == "> 1" ? " rate x300" : ""),
-                            "linespoints pt 7"});
-        }
+    // the nonlinear critical speed itself (it is read every 0.1 s of the ramp, in steps of
+    // 0.05 m/s, so its error is 0 or a multiple of 0.05 m/s), every run including the tight one
+    for (const Config& c : nonlinearConfigs()) {
+        bool seen = false;
+        for (const auto& x : crit) seen = seen || x.title == seriesName(c);
+        if (seen) continue;
+        crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", seriesName(c),
+                        c.truth ? "points pt 6 ps 2" : "linespoints pt 7"});
+    }
     const std::string logs = "set logscale xy\nset format y '%.0e'\nset datafile missing 'nan'\n";
     linePlot(dir + "/work_precision_cycle.png",
              "Work-precision: q1 amplitude of the 130 m/s limit cycle (4 s simulated)",
@@ -229,8 +234,10 @@ void writeOutputs(const std::string& dir) {
              "Work-precision: frequency of the 130 m/s limit cycle (4 s simulated)",
              "wall time [s]", "relative error of the frequency [-]", freq, logs);
     linePlot(dir + "/work_precision_nonlinear.png",
-             "Work-precision: nonlinear critical speed (short variant, 60 m/s down)",
-             "wall time [s]", "error of the nonlinear critical speed [m/s]", crit, logs);
+             "Work-precision: nonlinear critical speed (short variant, 60 m/s down; read in "
+             "0.05 m/s steps)",
+             "wall time [s]", "nonlinear critical speed [m/s]", crit,
+             "set logscale x\nset datafile missing 'nan'\n");
 }
 
 }  // namespace

@@ -194,6 +194,31 @@ TEST(ReferenceModelRhs, DerailmentNamesWheelset) {
     }
 }
 
+// Derailment ends the run in bounded work. With our S1002/60E1 table at 130 m/s the hunting grows
+// into flange contact and the front wheelset reaches the table's edge near 0.6 s. The solver used
+// to take every evaluation beyond the edge as a trial step to retry smaller and crept towards it
+// without end (millions of steps within one output interval at the default atol of rates). The
+// whole 0.6 s run takes about 30 000 evaluations; 100 000 leaves room for any tolerance change
+// while a creep (stopped here by max_steps 300 000 per interval) exceeds it.
+TEST(ReferenceModelDynamics, DerailmentEndsTheRunInBoundedWork) {
+    ReferenceModel m(reportParams(), std::make_shared<const RsgeoTable>(RsgeoTable::read(
+                                         BOGIE_TEST_DATA_DIR "/tables/s1002-60e1.dat")));
+    m.setProgram(straight(130));
+    StateVector y0 = reportState();
+    y0[st::q1] = 1e-3;
+    SolverSettings s;
+    s.name = "bdf";
+    s.rtol = 1e-8;
+    s.atol = 1e-9;
+    s.rateScale_per_s = 100;
+    s.maxSteps = 300000;
+    auto integ = makeSundialsIntegrator(m, s);
+    const SimulationResult r = runSimulation(m, *integ, 0.0, y0, 1.0, 1e-3, nullptr);
+    ASSERT_TRUE(r.derailed) << "the run reached 1 s without derailing";
+    EXPECT_THAT(r.derailmentMessage, ::testing::HasSubstr("front wheelset"));
+    EXPECT_LT(integ->stats().rhsEvaluations, 100000);
+}
+
 // Report Fig. 5.1: at 40 m/s on straight track the bogie returns to the centre. Acceptance: the
 // front wheelset lateral amplitude in the last second is below 1 % of the first second's.
 TEST(ReferenceModelDynamics, StableAt40) {

@@ -277,6 +277,25 @@ TEST(NonlinearCriticalSpeed, MeasuredAndInferredAreTold) {
     }
 }
 
+// Fig. 5.21 at R = 1000 m: the hunting pair that crosses first is a 10.7 Hz one at 96.78 m/s
+// (the README's table, 96.8). Higher up, other hunting branches cross where the curving
+// equilibrium runs into flange contact and Newton loses it (125-128 m/s, 137-144 m/s): those
+// crossings cannot be bisected. They are reported as notes, and the linear critical speed is
+// still found (it used to end the whole analysis with "Newton's method did not converge", and
+// with it every radius of the sweep from 600 to 2100 m but two). Tolerance 0.05 m/s: the
+// bisection's 0.01 m/s and the table interpolation.
+TEST(LinearCriticalSpeed, ACrossingThatCannotBeBisectedIsANote) {
+    const Scenario s = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/fig5-21-sweep.yaml");
+    ModelSetup m = buildModel(s);
+    const LinearCriticalReport r = linearCriticalSpeed(m, s, range(90, 1, 130));
+    ASSERT_TRUE(r.result.found) << r.notFoundMessage;
+    EXPECT_NEAR(r.result.speed_mps, 96.78, 0.05);
+    EXPECT_NEAR(r.result.frequency_Hz, 10.73, 0.05);
+    EXPECT_THAT(r.result.otherCrossings,
+                testing::Contains(HasSubstr("becomes unstable between 125 and 128 m/s, not "
+                                            "bisected")));
+}
+
 // Outputs that tell the truth: at R = 1000 m, 2 deg, 70 m/s the equilibrium is linearly stable
 // (hunting eigenvalue -3.6 1/s) while the settling run from the centre hunts at 4.9 mm (rear
 // wheelset): a hunting attractor coexists with the stable equilibrium (the nonlinear critical speed

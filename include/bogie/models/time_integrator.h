@@ -30,7 +30,7 @@ struct SolverSettings {
     /// unchanged. SUNDIALS solvers only; Simbody weighs its states itself.
     double rateScale_per_s = 100;
     double maxStep_s = 0;     ///< 0: no limit
-    long maxSteps = 5000000;  ///< per run
+    long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
 };
 
 struct IntegratorStats {
