@@ -8,6 +8,7 @@
 #include "bogie/analysis/simulation.h"
 #include "bogie/common/errors.h"
 #include "bogie/models/reference_model.h"
+#include "bogie/scenario/scenario.h"
 #include "support/reductions.h"
 
 using namespace bogie;
@@ -271,6 +272,40 @@ TEST(ReferenceModelDynamics, SdirkAndBdfAgreeOnHuntingRun) {
         maxDiff = test::maxAbs(maxDiff, a.y[i][st::q1] - b.y[i][st::q1]);
     }
     EXPECT_LT(maxDiff, 5e-6) << "max |q1_bdf - q1_sdirk| = " << maxDiff;
+}
+
+// The rates' absolute tolerance is atol x rateScale_per_s (time_integrator.h): weighing them by the
+// top of the hunting band (100 1/s) stops the solver resolving the um-amplitude 230-280 Hz contact
+// modes. The README's main job (130 m/s, 10 s from q1 = 1 mm, rtol 1e-8, atol 1e-9), at 100 and
+// with one atol for all states: fewer than half the steps are asserted (measured 75 k against
+// 259 k), and q1's amplitude over the last second within 0.1 % of the one-atol run (the README's
+// accuracy aim is 0.2 % against rtol 1e-10; measured 5.0329 against 5.0329 mm). The growth from
+// 1 mm to the cycle amplifies integration error, so a scale that costs accuracy shows here; without
+// the scale the steps stay as they are (seen failing: 257 k against 257 k).
+TEST(ReferenceModelDynamics, RateScaleCutsStepsKeepingTheAmplitude) {
+    ReferenceModel m(reportParams(), dytsi());
+    m.setProgram(straight(130));
+    StateVector y0 = reportState();
+    y0[st::q1] = 1e-3;
+    auto runWith = [&](double k, long& steps) {
+        SolverSettings s;
+        s.name = "bdf";
+        s.rtol = 1e-8;
+        s.atol = 1e-9;
+        s.rateScale_per_s = k;
+        auto integ = makeSundialsIntegrator(m, s);
+        TrajectoryRecorder rec;
+        const SimulationResult r = runSimulation(m, *integ, 0.0, y0, 10.0, 1e-3, &rec);
+        EXPECT_FALSE(r.derailed) << r.derailmentMessage;
+        steps = r.stats.steps;
+        return halfRange(rec.t, rec.series(st::q1), 9.0, 10.0);
+    };
+    long steps1 = 0, steps100 = 0;
+    const double a1 = runWith(1, steps1);
+    const double a100 = runWith(100, steps100);
+    EXPECT_LT(steps100, steps1 / 2) << steps100 << " steps scaled, " << steps1 << " with one atol";
+    EXPECT_NEAR(a100 / a1, 1.0, 1e-3)
+        << "q1 amplitude " << a100 << " m scaled, " << a1 << " m with one atol";
 }
 
 // Curve R = 1000 m, 2 deg, 30 m/s (report Fig. 5.13/5.14): the run settles to an equilibrium
