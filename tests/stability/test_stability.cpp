@@ -282,7 +282,7 @@ TEST(NonlinearCriticalSpeed, MeasuredAndInferredAreTold) {
 // equilibrium runs into flange contact and Newton loses it (125-128 m/s, 137-144 m/s): those
 // crossings cannot be bisected. They are reported as notes, and the linear critical speed is
 // still found (it used to end the whole analysis with "Newton's method did not converge", and
-// with it every radius of the sweep from 600 to 2100 m but two). Tolerance 0.05 m/s: the
+// with it 13 of the first 17 radii the sweep reported). Tolerance 0.05 m/s: the
 // bisection's 0.01 m/s and the table interpolation.
 TEST(LinearCriticalSpeed, ACrossingThatCannotBeBisectedIsANote) {
     const Scenario s = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/fig5-21-sweep.yaml");
