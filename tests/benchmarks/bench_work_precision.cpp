@@ -210,20 +210,22 @@ void writeOutputs(const std::string& dir) {
     };
     for (const Config& c : configs()) {
         if (c.truth) continue;  // its error is zero by definition
+        const std::string name = seriesName(c);
         bool seen = false;
-        for (const auto& x : amp) seen = seen || x.title == seriesName(c);
+        for (const auto& x : amp) seen = seen || x.title == name;
         if (seen) continue;
         const std::string select = selectOf("cycle", c);
-        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", seriesName(c), "linespoints pt 7"});
-        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", seriesName(c), "linespoints pt 7"});
+        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, "linespoints pt 7"});
+        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, "linespoints pt 7"});
     }
     // the nonlinear critical speed itself (it is read every 0.1 s of the ramp, in steps of
     // 0.05 m/s, so its error is 0 or a multiple of 0.05 m/s), every run including the tight one
     for (const Config& c : nonlinearConfigs()) {
+        const std::string name = seriesName(c);
         bool seen = false;
-        for (const auto& x : crit) seen = seen || x.title == seriesName(c);
+        for (const auto& x : crit) seen = seen || x.title == name;
         if (seen) continue;
-        crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", seriesName(c),
+        crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", name,
                         c.truth ? "points pt 6 ps 2" : "linespoints pt 7"});
     }
     const std::string logs = "set logscale xy\nset format y '%.0e'\nset datafile missing 'nan'\n";

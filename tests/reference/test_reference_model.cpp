@@ -278,7 +278,7 @@ TEST(ReferenceModelDynamics, SdirkAndBdfAgreeOnHuntingRun) {
 // top of the hunting band (100 1/s) stops the solver resolving the um-amplitude 230-280 Hz contact
 // modes. The README's main job (130 m/s, 10 s from q1 = 1 mm, rtol 1e-8, atol 1e-9), at 100 and
 // with one atol for all states: fewer than half the steps are asserted (measured 75 k against
-// 259 k), and q1's amplitude over the last second within 0.1 % of the one-atol run (the README's
+// 257 k), and q1's amplitude over the last second within 0.1 % of the one-atol run (the README's
 // accuracy aim is 0.2 % against rtol 1e-10; measured 5.0329 against 5.0329 mm). The growth from
 // 1 mm to the cycle amplifies integration error, so a scale that costs accuracy shows here; without
 // the scale the steps stay as they are (seen failing: 257 k against 257 k).
