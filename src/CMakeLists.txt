@@ -77,8 +77,11 @@ bogie_library(bogie_analysis
   analysis/equilibrium.cpp
   analysis/eigen_analysis.cpp
   analysis/nonlinear_critical.cpp
-  analysis/spectrum.cpp)
-target_link_libraries(bogie_analysis PUBLIC bogie_models PRIVATE PkgConfig::FFTW3)
+  analysis/spectrum.cpp
+  analysis/periodic_orbit.cpp
+  analysis/bifurcation.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(bogie_analysis PUBLIC bogie_models PRIVATE PkgConfig::FFTW3 Threads::Threads)
 
 bogie_library(bogie_io
   io/csv_writer.cpp
@@ -93,8 +96,8 @@ bogie_library(bogie_jobs
   jobs/model_registry.cpp
   jobs/stability_jobs.cpp
   jobs/sweep.cpp
-  jobs/compare.cpp)
-find_package(Threads REQUIRED)
+  jobs/compare.cpp
+  jobs/bifurcation_job.cpp)
 target_link_libraries(bogie_jobs PUBLIC bogie_io bogie_multibody Threads::Threads)
 
 add_executable(bogie

@@ -17,6 +17,7 @@
 #include "bogie/io/gnuplot.h"
 #include "bogie/io/result_plots.h"
 #include "bogie/io/result_writer.h"
+#include "bogie/jobs/bifurcation_job.h"
 #include "bogie/jobs/model_registry.h"
 #include "bogie/jobs/stability_jobs.h"
 #include "commands.h"
@@ -169,6 +170,57 @@ int runEigen(const EigenOptions& o) {
     return kExitOk;
 }
 
+// ---------------------------------------------------------------- bifurcation
+
+struct BifurcationCliOptions : CommonOptions {
+    double fromSpeed = 0, toSpeed = 0;
+    int maxPoints = 150;
+    int threads = 2;
+    bool stopAtFold = false;
+    bool exact = false;
+    std::string ramp;
+};
+
+BifurcationOptions bifurcationOptionsOf(const BifurcationCliOptions& o) {
+    BifurcationOptions b;
+    if (o.fromSpeed > 0) b.fromSpeed_mps = o.fromSpeed;
+    if (o.toSpeed > 0) b.toSpeed_mps = o.toSpeed;
+    b.maxPoints = o.maxPoints;
+    b.threads = o.threads;
+    b.stopAtFold = o.stopAtFold;
+    b.exact = o.exact;
+    b.plots = !o.noPlots;
+    b.rampResult = o.ramp;
+    b.modelOverride = o.model;
+    return b;
+}
+
+int printBifurcation(const BifurcationReport& rep, const std::string& out) {
+    std::cout << "results in " << out << "/ (branches.csv, multipliers.csv, fold_state.csv, "
+              << "orbits/, bifurcation.json)\n";
+    for (const auto& line : rep.lines) std::cout << line << "\n";
+    if (rep.failed) {
+        std::cerr << "error: the hunting cycle's branch failed before its fold: " << rep.stopReason
+                  << " (the branch so far is in " << out << "/branches.csv)\n";
+        return kExitSolverFailure;
+    }
+    return kExitOk;
+}
+
+int runBifurcation(const BifurcationCliOptions& o) {
+    const Scenario s = loadScenario(o.scenario, o.sets);
+    if (o.threads < 1 || o.threads > 64) throw UsageError("--threads: 1 to 64");
+    makeDir(o.out);
+    ModelSetup m = buildModel(s, o.model);
+    for (const auto& w : m.warnings) printWarning(w);
+    const bool quiet = o.quiet;
+    const BifurcationReport rep =
+        bifurcationDiagram(m, s, o.out, bifurcationOptionsOf(o), [quiet](const std::string& l) {
+            if (!quiet) std::cerr << l << std::endl;
+        });
+    return printBifurcation(rep, o.out);
+}
+
 // ---------------------------------------------------------------- critical-speed
 
 struct CriticalOptions : CommonOptions {
@@ -178,6 +230,8 @@ struct CriticalOptions : CommonOptions {
     double rate = 0;
     std::vector<double> steps;
     double hold = 0;
+    std::string method = "ramp";
+    int threads = 2;
 };
 
 int runCritical(const CriticalOptions& o) {
@@ -192,6 +246,30 @@ int runCritical(const CriticalOptions& o) {
     makeDir(o.out);
     ModelSetup m = buildModel(s, o.model);
     for (const auto& w : m.warnings) printWarning(w);
+    if (o.method == "continuation") {
+        if (!o.nonlinear) throw UsageError("--method continuation: give --nonlinear");
+        BifurcationCliOptions b;
+        static_cast<CommonOptions&>(b) = o;
+        b.fromSpeed = o.startSpeed > 0 ? o.startSpeed : s.analysis.startSpeed_mps.value_or(0);
+        b.threads = o.threads;
+        b.stopAtFold = true;
+        const bool quiet = o.quiet;
+        const BifurcationReport rep =
+            bifurcationDiagram(m, s, o.out, bifurcationOptionsOf(b), [quiet](const std::string& l) {
+                if (!quiet) std::cerr << l << std::endl;
+            });
+        const int rc = printBifurcation(rep, o.out);
+        if (rc != kExitOk) return rc;
+        if (!rep.foldFound) {
+            std::cerr << "error: no fold found: " << rep.stopReason << "\n";
+            return kExitSolverFailure;
+        }
+        std::printf(
+            "nonlinear critical speed: %.2f m/s (measured: the fold of the hunting "
+            "cycle, by continuation)\n",
+            rep.fold_mps);
+        return kExitOk;
+    }
     ProgressBar bar("critical-speed", o.quiet);
     const CriticalSpeedsReport rep =
         criticalSpeeds(m, s, o.out, o.linear || !s.analysis.startSpeed_mps, o.nonlinear,
@@ -255,7 +333,38 @@ void registerStabilityCommands(CLI::App& app, Context& ctx) {
                         "step protocol: speeds held in turn [m/s], e.g. 50,49,48,50")
             ->delimiter(',');
         sub->add_option("--hold-s", o->hold, "time held at each step [s] (default 10)");
+        sub->add_option("--method", o->method,
+                        "nonlinear critical speed by 'ramp' (speed reduction, default) or "
+                        "'continuation' (the fold of the hunting cycle, as `bogie bifurcation`)")
+            ->check(CLI::IsMember({"ramp", "continuation"}));
+        sub->add_option("--threads", o->threads,
+                        "continuation: models integrating in parallel (default 2)");
         sub->callback([&ctx, o]() { ctx.action = [o]() { return runCritical(*o); }; });
+    }
+    {
+        auto o = std::make_shared<BifurcationCliOptions>();
+        CLI::App* sub = app.add_subcommand(
+            "bifurcation",
+            "Bifurcation diagram against speed: the equilibrium branch and its Hopf point, the "
+            "hunting limit cycle continued from a simulated cycle through its fold (the "
+            "nonlinear critical speed) onto the unstable branch");
+        addCommon(sub, *o);
+        sub->add_option("--from-speed", o->fromSpeed,
+                        "speed of the first cycle [m/s] (default: the scenario's speed_mps)");
+        sub->add_option("--to-speed", o->toSpeed, "lowest speed followed [m/s] (default 20)");
+        sub->add_option("--max-points", o->maxPoints,
+                        "largest number of cycles computed (default 150)");
+        sub->add_option("--threads", o->threads,
+                        "models integrating the shooting Jacobian in parallel (default 2)");
+        sub->add_flag("--stop-at-fold", o->stopAtFold,
+                      "end the cycle branch at its fold (no unstable branch)");
+        sub->add_flag("--exact", o->exact,
+                      "experimental: after the branch with the undamped contact modes "
+                      "quasi-static, follow the full model through its own fold");
+        sub->add_option("--ramp-result", o->ramp,
+                        "critical_speed.json of `critical-speed --nonlinear` to overlay (default: "
+                        "OUT/critical_speed.json if present)");
+        sub->callback([&ctx, o]() { ctx.action = [o]() { return runBifurcation(*o); }; });
     }
 }
 

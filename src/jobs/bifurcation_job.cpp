@@ -1,0 +1,560 @@
+#include "bogie/jobs/bifurcation_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bogie/analysis/bifurcation.h"
+#include "bogie/common/atomic_file.h"
+#include "bogie/common/errors.h"
+#include "bogie/io/csv_writer.h"
+#include "bogie/io/gnuplot.h"
+#include "bogie/io/result_writer.h"
+#include "bogie/jobs/stability_jobs.h"
+
+namespace bogie {
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+// The coordinates whose amplitude branches.csv reports: each wheelset's lateral and yaw.
+std::vector<int> amplitudeCoordinates(const StateLayout& l) {
+    std::vector<int> c;
+    for (const WheelsetInfo& w : l.wheelsets) {
+        c.push_back(w.lateral);
+        if (w.yaw >= 0) c.push_back(w.yaw);
+    }
+    return c;
+}
+
+double halfRangeOf(const TrajectoryRecorder& r, int i) {
+    double lo = r.y.front()[i], hi = lo;
+    for (const auto& y : r.y) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+    return 0.5 * (hi - lo);
+}
+
+void plotDiagram(const std::string& dir, const BifurcationReport& rep, double rampSpeed,
+                 const std::string& rampLabel, int stableCol) {
+    const std::string png = dir + "/bifurcation.png";
+    std::string s = "set datafile separator ','\nset output '" + png + "'\n";
+    s += "set title 'Bifurcation diagram: hunting against speed'\n";
+    s += "set xlabel 'speed V [m/s]'\nset ylabel 'largest wheelset lateral amplitude [mm]'\n";
+    s += "set key top left\nset grid\n";
+    const std::string f = "'" + dir + "/branches.csv' every ::1";
+    auto sel = [stableCol](const char* branch, int stable, const char* y) {
+        return std::string("using 2:((strstrt(strcol(1), '") + branch + "') == 1 && $" +
+               std::to_string(stableCol) + "==" + std::to_string(stable) + ") ? " + y + " : 1/0)";
+    };
+    std::string plot = "plot " + f + " " + sel("equilibrium", 1, "0") +
+                       " with lines lw 3 lc rgb 'black' title 'equilibrium, stable', \\\n " + f +
+                       " " + sel("equilibrium", 0, "0") +
+                       " with lines lw 3 dt 2 lc rgb 'black' title 'equilibrium, unstable', \\\n " +
+                       f + " " + sel("cycle", 1, "$4*1e3") +
+                       " with linespoints pt 7 ps 0.5 lw 2 lc rgb 'blue' title 'hunting cycle, "
+                       "stable', \\\n " +
+                       f + " " + sel("cycle", 0, "$4*1e3") +
+                       " with linespoints pt 6 ps 0.5 lw 2 dt 2 lc rgb 'red' title 'hunting "
+                       "cycle, unstable'";
+    std::string data;
+    if (rep.hopfFound) {
+        plot += ", \\\n '-' using 1:2 with points pt 5 ps 2 lc rgb 'dark-green' title 'Hopf " +
+                fmt("%.2f", rep.hopf_mps) + " m/s'";
+        data += fmt("%.6f", rep.hopf_mps) + ",0\ne\n";
+    }
+    if (rep.foldFound) {
+        plot += ", \\\n '-' using 1:2 with points pt 9 ps 2 lc rgb 'orange' title 'fold " +
+                fmt("%.2f", rep.fold_mps) + " m/s'";
+        data += fmt("%.6f", rep.fold_mps) + "," +
+                fmt("%.6f", rep.json.value("fold_amplitude_m", 0.0) * 1e3) + "\ne\n";
+    }
+    if (std::isfinite(rampSpeed)) {
+        s += "set arrow from " + fmt("%.4f", rampSpeed) + ", graph 0 to " + fmt("%.4f", rampSpeed) +
+             ", graph 1 nohead dt 3 lw 2 lc rgb 'purple'\n";
+        s += "set label '" + rampLabel + "' at " + fmt("%.4f", rampSpeed) +
+             ", graph 0.95 right offset -0.5,0 tc rgb 'purple'\n";
+    }
+    s += plot + "\n" + data;
+    runGnuplot(s, scriptPathFor(png));
+}
+
+}  // namespace
+
+BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std::string& dir,
+                                     const BifurcationOptions& o,
+                                     const std::function<void(const std::string&)>& log) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    };
+    auto say = [&](const std::string& line) {
+        if (log) log(line);
+    };
+    BifurcationReport rep;
+    const StateLayout& layout = m.model->layout();
+    if (layout.wheelsets.empty()) throw InputError("bifurcation: the model has no wheelset");
+    const double from = o.fromSpeed_mps.value_or(s.speed_mps);
+    const double to = o.toSpeed_mps.value_or(20.0);
+    if (!(from > to) || !(to > 0)) {
+        throw UsageError("bifurcation: the start speed (" + fmt("%.2f", from) +
+                         " m/s) must lie above the lowest speed (" + fmt("%.2f", to) +
+                         " m/s), both > 0");
+    }
+    std::filesystem::create_directories(dir + "/orbits");
+    writeLayoutJson(dir, layout);
+    rep.json["model"] = m.kind;
+    rep.json["integrator"] = m.integrator->name();
+    rep.json["from_speed_mps"] = from;
+    rep.json["to_speed_mps"] = to;
+
+    // ---- equilibrium branch and Hopf point
+    say("equilibrium branch " + fmt("%.1f", to) + " to " + fmt("%.1f", from) + " m/s ...");
+    std::vector<double> speeds;
+    for (double v = to; v < from + 1e-9; v += o.equilibriumStep_mps) speeds.push_back(v);
+    if (speeds.back() < from - 1e-9) speeds.push_back(from);
+    const LinearCriticalReport lin = linearCriticalSpeed(m, s, speeds);
+    rep.hopfFound = lin.result.found;
+    rep.hopf_mps = lin.result.speed_mps;
+    rep.hopfFrequency_Hz = lin.result.frequency_Hz;
+    rep.json["hopf"] = {{"found", rep.hopfFound},
+                        {"speed_mps", rep.hopf_mps},
+                        {"frequency_Hz", rep.hopfFrequency_Hz}};
+    if (rep.hopfFound) {
+        say("Hopf point (linear critical speed) " + fmt("%.2f", rep.hopf_mps) + " m/s, " +
+            fmt("%.0f", elapsed()) + " s");
+    } else {
+        say("no Hopf point between " + fmt("%.1f", to) + " and " + fmt("%.1f", from) + " m/s");
+    }
+
+    std::vector<std::string> cols{"branch", "speed_mps", "period_s", "max_lateral_amplitude_m"};
+    const std::vector<int> ampCoords = amplitudeCoordinates(layout);
+    for (int i : ampCoords) cols.push_back(layout.name(i) + "_amplitude_" + layout[i].unit);
+    const int stableCol = static_cast<int>(cols.size()) + 1;  // gnuplot's 1-based column
+    for (const char* c : {"stable", "max_abs_multiplier", "max_real_part_per_s", "newton_residual",
+                          "newton_iterations", "corner", "orbit"})
+        cols.push_back(c);
+    CsvWriter branches(dir + "/branches.csv", cols, 10);
+    const double nan = std::nan("");
+    for (const EigenPoint& e : lin.result.scan) {
+        double maxRe = -std::numeric_limits<double>::infinity();
+        bool stable = true;
+        for (const Mode& md : e.modes) {
+            maxRe = std::max(maxRe, md.lambda.real());
+            if (md.dampingRatio < -1e-3) stable = false;
+        }
+        std::vector<double> row{e.speed_mps, nan, 0.0};
+        for (std::size_t k = 0; k < ampCoords.size(); ++k) row.push_back(0.0);
+        row.insert(row.end(), {stable ? 1.0 : 0.0, nan, maxRe, e.equilibrium.residualNorm,
+                               static_cast<double>(e.equilibrium.iterations), 0.0, -1.0});
+        branches.addRow({"equilibrium"}, row);
+    }
+    branches.flush();
+    CsvWriter multipliers(dir + "/multipliers.csv",
+                          {"orbit", "speed_mps", "k", "real", "imag", "abs", "neutral_mode"}, 10);
+
+    // ---- a cycle at the start speed, by simulation
+    OperatingPoint base = s.program().start;
+    base.speed_mps = from;
+    const int lat = layout.wheelsets.front().lateral;
+    const int section = lat;
+    double sectionValue = 0;  // the equilibrium's lateral at the start speed
+    {
+        const EigenPoint* near = nullptr;
+        for (const EigenPoint& e : lin.result.scan)
+            if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
+        if (near) sectionValue = near->equilibrium.y[lat];
+    }
+    const HuntingDetector detector = huntingDetectorOf(s, layout);
+    StateVector y0 = initialState(s, layout);
+    if (y0.isZero()) y0[lat] = 1e-3;
+    const double settle = s.endTime_s > 0 ? s.endTime_s : 10.0;
+    say("settling on the hunting cycle at " + fmt("%.2f", from) + " m/s for " +
+        fmt("%.1f", settle) + " s ...");
+    StartCycle sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
+                                   detector.threshold_m);
+    if (!sc.found && y0[lat] < 5e-3) {  // below the Hopf point the attractor needs a larger kick
+        say(sc.message + "; again from " + layout.name(lat) + "(0) = 5 mm");
+        y0[lat] = 5e-3;
+        sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
+                            detector.threshold_m);
+    }
+    if (!sc.found) {
+        rep.failed = true;
+        rep.stopReason = sc.message;
+        rep.json["cycle"] = {{"found", false}, {"message", sc.message}};
+        writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
+        throw SolverError("bifurcation: " + sc.message +
+                          " (start from a speed where the vehicle hunts: --from-speed, or from a "
+                          "state on the cycle: initial.from)");
+    }
+    say("cycle found: period " + fmt("%.4f", sc.period_s) + " s, " + layout.name(lat) + " +-" +
+        fmt("%.3f", sc.amplitude_m * 1e3) + " mm");
+
+    // ---- workers: models of their own (one per thread) for the shooting flows. Their SUNDIALS
+    // solvers weigh rates by atol alone (rate scale 1): the nearly undamped 230-280 Hz contact
+    // modes amplify the solver's error in the rates by 1 / (1 - |mu|) ~ 250 in the periodicity
+    // condition; measured at 130 m/s, the scaled residual at which Newton stalls is 0.13 with the
+    // default rate scale 100 and 0.007 with 1.
+    Scenario shootingScenario = s;
+    shootingScenario.solver.rateScale_per_s = 1;
+    std::vector<ModelSetup> setups;
+    for (int k = 0; k < o.threads; ++k)
+        setups.push_back(buildModel(shootingScenario, o.modelOverride));
+    std::vector<std::unique_ptr<VehicleShooting>> shooting;
+    for (auto& e : setups)
+        shooting.push_back(std::make_unique<VehicleShooting>(*e.model, *e.integrator, base));
+    std::vector<ShootingProblem*> workers;
+    for (auto& w : shooting) workers.push_back(w.get());
+
+    ContinuationSettings cs;
+    cs.sectionIndex = section;
+    cs.sectionValue = sectionValue;
+    {
+        OrbitPoint provisional;
+        provisional.p = from;
+        provisional.period_s = sc.period_s;
+        provisional.y0 = sc.y0;
+        cs.scale = orbitScales(recordOrbit(*m.model, *m.integrator, base, provisional, 200), layout,
+                               &cs.neutralShareScale);
+        // Neutral states: the coordinates (position and rate) of the modes without damping of
+        // their own at the start speed's equilibrium: nearly undamped above the hunting band
+        // (damping ratio below 1 %; the report's bogie: the wheelset vertical and roll contact
+        // modes at 246-266 Hz, q9-q12) or undamped at any frequency (its frame pitch at 7.9 Hz,
+        // q14). Their multipliers lie on the unit circle up to the differences' error (measured
+        // at 56 m/s: 1.0000 for q14, 1.05-1.27 for the contact modes, against 0.996 from their
+        // damping) and do not decide the stability of the hunting cycle.
+        cs.neutral.assign(static_cast<std::size_t>(layout.size()), false);
+        const EigenPoint* near = nullptr;
+        for (const EigenPoint& e : lin.result.scan)
+            if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
+        std::vector<std::string> excluded;
+        auto isHuntingCoordinate = [&layout](int j) {
+            for (const WheelsetInfo& w : layout.wheelsets)
+                if (j == w.lateral || j == w.yaw) return true;
+            return false;
+        };
+        if (near) {
+            for (const Mode& md : near->modes) {
+                // Nearly undamped above the band, or undamped at any frequency (the report's
+                // frame pitch at 7.9 Hz: no pitch damping, decoupled from the lateral motion;
+                // its multipliers lie on the unit circle) and not a hunting candidate.
+                const bool fastLight =
+                    md.frequency_Hz > s.analysis.bandMax_Hz && md.dampingRatio < 1e-2;
+                const bool undamped =
+                    std::abs(md.dampingRatio) < 1e-6 && !md.huntingCandidate && md.frequency_Hz > 0;
+                if (!fastLight && !undamped) continue;
+                double top = 0;
+                for (int j : layout.positions()) top = std::max(top, std::abs(md.shape[j]));
+                for (int j : layout.positions()) {
+                    // The coordinates that carry the mode (a third of its largest component at
+                    // least), never the wheelsets' lateral and yaw (the hunting motion itself).
+                    if (std::abs(md.shape[j]) < 0.3 * top || isHuntingCoordinate(j)) continue;
+                    if (cs.neutral[static_cast<std::size_t>(j)]) continue;
+                    cs.neutral[static_cast<std::size_t>(j)] = true;
+                    if (layout[j].partner >= 0)
+                        cs.neutral[static_cast<std::size_t>(layout[j].partner)] = true;
+                    excluded.push_back(layout.name(j));
+                }
+            }
+        }
+        std::string ex;
+        for (const auto& e : excluded) ex += (ex.empty() ? "" : ", ") + e;
+        say("coordinates of undamped modes (their multipliers do not decide stability): " +
+            (ex.empty() ? std::string("none") : ex));
+        rep.json["neutral_coordinates"] = excluded;
+    }
+    cs.pScale = 10;
+    cs.ds = 0.1;
+    cs.dsMin = 5e-4;
+    cs.log = [&](const std::string& l) { say(l + ", wall " + fmt("%.0f", elapsed()) + " s"); };
+    cs.dsMax = 0.5;
+    cs.dpMax = 5;
+    cs.pMin = to;
+    cs.pMax = std::max(from + 5.0, rep.hopfFound ? rep.hopf_mps + 2.0 : from + 20.0);
+    cs.maxPoints = o.maxPoints;
+    cs.stopAtFold = o.stopAtFold;
+    const bool multibody = !modelKind(m.kind).hasAbsoluteTolerance;
+    // Simbody's integrators control a relative accuracy only (1e-6 by default): coarser steps.
+    cs.fdRelative = multibody ? 1e-3 : 1e-4;
+    // Newton stalls at the solvers' error (see above): converged when the scaled step is below
+    // this, about 1e-3 m/s in the speed and 1 um in the leading wheelset's lateral at 130 m/s.
+    cs.newtonTolerance = multibody ? 1e-3 : 2e-4;
+    cs.residualTolerance = 3e-3;
+    cs.maxNewtonIterations = 12;
+    cs.foldConfirm = 0.2;
+
+    int orbitIndex = 0;
+    double startAmplitude = 0;
+    struct OrbitFile {
+        std::string name;
+        double p;
+        bool stable;
+    };
+    std::vector<OrbitFile> orbitFiles;
+    const std::vector<std::string> stateCols = stateColumns(layout);
+    std::string branchName = "cycle";
+    cs.onPoint = [&](const OrbitPoint& op) -> std::string {
+        const TrajectoryRecorder rec = recordOrbit(*m.model, *m.integrator, base, op, 200);
+        double maxLat = 0;
+        std::vector<double> amps;
+        for (int i : ampCoords) amps.push_back(halfRangeOf(rec, i));
+        for (const WheelsetInfo& w : layout.wheelsets)
+            maxLat = std::max(maxLat, halfRangeOf(rec, w.lateral));
+        if (orbitIndex == 0) startAmplitude = maxLat;
+        char name[32];
+        std::snprintf(name, sizeof name, "orbits/orbit_%03d.csv", orbitIndex);
+        {
+            CsvWriter of(dir + "/" + name, stateCols, 12);
+            for (std::size_t k = 0; k < rec.t.size(); ++k) {
+                std::vector<double> row{rec.t[k]};
+                for (int i : layout.outputOrder()) row.push_back(rec.y[k][i]);
+                of.addRow(row);
+            }
+        }
+        orbitFiles.push_back({name, op.p, op.stable});
+        std::vector<double> row{op.p, op.period_s, maxLat};
+        row.insert(row.end(), amps.begin(), amps.end());
+        row.insert(row.end(), {op.stable ? 1.0 : 0.0, op.maxAbsMultiplier, nan, op.residual,
+                               static_cast<double>(op.iterations), op.corner ? 1.0 : 0.0,
+                               static_cast<double>(orbitIndex)});
+        branches.addRow({branchName}, row);
+        branches.flush();
+        for (int k = 0; k < op.multipliers.size(); ++k) {
+            const auto mu = op.multipliers[k];
+            multipliers.addRow({static_cast<double>(orbitIndex), op.p, static_cast<double>(k),
+                                mu.real(), mu.imag(), std::abs(mu),
+                                op.neutralMultiplier[static_cast<std::size_t>(k)] ? 1.0 : 0.0});
+        }
+        multipliers.flush();
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "%s %3d%s: %7.3f m/s  period %.4f s  %s +-%.3f mm  %s  |mu| %.4f  "
+                      "%d Newton  wall %.0f s",
+                      branchName.c_str(), orbitIndex, op.corner ? " (corner)" : "", op.p,
+                      op.period_s, layout.name(lat).c_str(), halfRangeOf(rec, lat) * 1e3,
+                      op.stable ? "stable  " : "UNSTABLE", op.maxAbsMultiplier, op.iterations,
+                      elapsed());
+        say(line);
+        ++orbitIndex;
+        if (maxLat < 0.02 * startAmplitude) {
+            return "the cycle has shrunk to " + fmt("%.3f", maxLat * 1e3) +
+                   " mm (2 % of the first): it joins the equilibrium at the Hopf point";
+        }
+        return {};
+    };
+
+    double startSpeed = from;
+    Eigen::VectorXd startY = sc.y0;
+    double startT = sc.period_s;
+    // The report of a cycle branch (its fold, files, plots, summary lines).
+    auto finishReport = [&](const ContinuationResult& cr, const std::string& kind) {
+        const bool quasiStatic = kind == "cycle-quasi-static";
+        rep.json["reported_branch"] = kind;
+        rep.stopReason = cr.stopReason;
+        rep.foldFound = cr.foldFound;
+        rep.fold_mps = cr.foldP;
+        rep.failed = cr.failed && !cr.foldFound;
+        nlohmann::json events = nlohmann::json::array();
+        for (const BranchEvent& e : cr.events) {
+            events.push_back(
+                {{"kind", e.kind}, {"speed_mps", e.p}, {"description", e.description}});
+            if (e.kind != "fold") rep.lines.push_back("note: " + e.description);
+        }
+        rep.json["events"] = events;
+        rep.json["cycle"] = {{"points", cr.points.size()},
+                             {"stop_reason", cr.stopReason},
+                             {"failed", cr.failed},
+                             {"start_speed_mps", startSpeed},
+                             {"start_period_s", cr.points.front().period_s}};
+        if (cr.foldFound) {
+            rep.foldFrequency_Hz = 1.0 / cr.foldOrbit.period_s;
+            writeStateCsv(dir + "/fold_state.csv", layout, cr.foldOrbit.y0);
+            const TrajectoryRecorder rec =
+                recordOrbit(*m.model, *m.integrator, base, cr.foldOrbit, 200);
+            double maxLat = 0;
+            for (const WheelsetInfo& w : layout.wheelsets)
+                maxLat = std::max(maxLat, halfRangeOf(rec, w.lateral));
+            rep.json["fold_amplitude_m"] = maxLat;
+            rep.json["fold"] = {{"found", true},
+                                {"speed_mps", cr.foldP},
+                                {"orbit_speed_mps", cr.foldOrbit.p},
+                                {"period_s", cr.foldOrbit.period_s},
+                                {"frequency_Hz", rep.foldFrequency_Hz},
+                                {"amplitude_m", maxLat},
+                                {"scatter_mps", cr.foldScatter},
+                                {"at_branch_end", cr.foldAtEnd},
+                                {"confirmed_after_mps", cs.foldConfirm}};
+        } else {
+            rep.json["fold"] = {{"found", false}};
+        }
+        rep.json["wall_time_s"] = elapsed();
+        writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
+        branches.flush();
+        multipliers.flush();
+
+        if (o.plots && gnuplotAvailable()) {
+            double ramp = std::nan("");
+            std::string label;
+            const std::string rampFile =
+                o.rampResult.empty() ? dir + "/critical_speed.json" : o.rampResult;
+            std::ifstream in(rampFile);
+            if (in) {
+                try {
+                    const nlohmann::json j = nlohmann::json::parse(in);
+                    if (j.contains("nonlinear") && j["nonlinear"].value("found", false) &&
+                        j["nonlinear"].contains("speed_mps")) {
+                        ramp = j["nonlinear"]["speed_mps"].get<double>();
+                        label = "ramp " + fmt("%.2f", ramp) + " m/s at " +
+                                fmt("%.2g", j["nonlinear"].value("rate_mps2", 0.0)) + " m/s^2";
+                    }
+                } catch (const std::exception&) {
+                    if (!o.rampResult.empty())
+                        throw InputError(rampFile, 0, "not a critical_speed.json of bogie");
+                }
+            } else if (!o.rampResult.empty()) {
+                throw InputError(rampFile, 0, "cannot read the ramp result");
+            }
+            plotDiagram(dir, rep, ramp, label, stableCol);
+            // Phase portraits: up to 8 orbits spread along the branch.
+            const int latCol = 1 + static_cast<int>(std::find(layout.outputOrder().begin(),
+                                                              layout.outputOrder().end(), lat) -
+                                                    layout.outputOrder().begin());
+            const int yaw = layout.wheelsets.front().yaw;
+            const int yawCol = 1 + static_cast<int>(std::find(layout.outputOrder().begin(),
+                                                              layout.outputOrder().end(), yaw) -
+                                                    layout.outputOrder().begin());
+            std::vector<PlotSeries> series;
+            const std::size_t nOrb = orbitFiles.size();
+            const std::size_t every = std::max<std::size_t>(1, nOrb / 8);
+            for (std::size_t k = 0; k < nOrb; k += every) {
+                const OrbitFile& op = orbitFiles[k];
+                series.push_back({dir + "/" + op.name,
+                                  "($" + std::to_string(latCol + 1) + "*1e3):($" +
+                                      std::to_string(yawCol + 1) + "*1e3)",
+                                  fmt("%.2f m/s", op.p) + (op.stable ? "" : " (unstable)")});
+            }
+            linePlot(dir + "/orbits.png",
+                     "Hunting cycles along the branch: " + layout.name(lat) + " against " +
+                         layout.name(yaw),
+                     layout.name(lat) + " [mm]", layout.name(yaw) + " [mrad]", series,
+                     "set datafile separator ','\nset key outside right");
+        }
+
+        rep.lines.push_back("cycle branch: " + std::to_string(cr.points.size()) +
+                            " orbits; it ends because " + cr.stopReason);
+        if (cr.foldFound) {
+            rep.lines.push_back(
+                "fold: " + fmt("%.3f", cr.foldP) + " m/s, the branch's lowest speed" +
+                (cr.foldAtEnd ? " and its end (no step beyond it converged)"
+                              : ", confirmed by following the branch back " +
+                                    fmt("%.2f", cs.foldConfirm) + " m/s") +
+                "; computed points within " + fmt("%.2f", cs.foldConfirm) + " m/s of it span " +
+                fmt("%.3f", cr.foldScatter) + " m/s; period " + fmt("%.4f", cr.foldOrbit.period_s) +
+                " s (" + fmt("%.3f", rep.foldFrequency_Hz) + " Hz)");
+        }
+        if (rep.hopfFound) {
+            rep.lines.push_back("Hopf point: " + fmt("%.2f", rep.hopf_mps) + " m/s (" +
+                                fmt("%.3f", rep.hopfFrequency_Hz) + " Hz)");
+        } else {
+            rep.lines.push_back("Hopf point: not found between " + fmt("%.2f", to) + " and " +
+                                fmt("%.2f", from) + " m/s");
+        }
+        if (cr.foldFound) {
+            rep.lines.push_back(
+                "fold of the hunting cycle (nonlinear critical speed): " +
+                fmt("%.2f", rep.fold_mps) + " m/s" +
+                (quasiStatic ? " (undamped contact modes quasi-static, see bifurcation.json)"
+                             : ""));
+        } else {
+            rep.lines.push_back(
+                "fold of the hunting cycle (nonlinear critical speed): not found (" +
+                cr.stopReason + ")");
+        }
+    };
+
+    // Phase A (the default when the vehicle has undamped modes): the branch of the model with
+    // those modes on their quasi-static manifold (smooth, fast to follow) from the start speed to
+    // its fold. Phase B: the full model from 2 m/s above that fold (or from the start speed)
+    // through its own fold onto the unstable branch: the reported fold.
+    std::vector<int> neutralPositions;
+    for (int j : layout.positions())
+        if (cs.neutral[static_cast<std::size_t>(j)]) neutralPositions.push_back(j);
+    const bool phaseA = !neutralPositions.empty();
+    auto startFailure = [&](const std::string& what, double v) {
+        rep.failed = true;
+        rep.stopReason = what + " at " + fmt("%.2f", v) + " m/s";
+        writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
+        return SolverError("bifurcation: " + rep.stopReason);
+    };
+    if (phaseA) {
+        ContinuationSettings ca = cs;
+        ca.neutral.clear();
+        ca.monitored.assign(static_cast<std::size_t>(layout.size()), true);
+        for (int j = 0; j < layout.size(); ++j)
+            if (cs.neutral[static_cast<std::size_t>(j)])
+                ca.monitored[static_cast<std::size_t>(j)] = false;
+        ca.stopAtFold = o.exact || o.stopAtFold;
+        for (auto& w : shooting) w->setSlaved(neutralPositions);
+        branchName = "cycle-quasi-static";
+        say("phase A: the branch with the undamped modes quasi-static, from " + fmt("%.2f", from) +
+            " m/s to its fold (" + std::to_string(o.threads) + " threads) ...");
+        OrbitPoint a0;
+        try {
+            a0 = solveOrbit(workers, from, sc.y0, sc.period_s, ca, -1.0);
+        } catch (const SolverError& e) {
+            throw startFailure(e.what(), from);
+        }
+        const ContinuationResult ra = continueOrbit(workers, a0, ca);
+        for (auto& w : shooting) w->setSlaved({});
+        rep.json["quasi_static"] = {{"fold_found", ra.foldFound},
+                                    {"fold_speed_mps", ra.foldP},
+                                    {"points", ra.points.size()},
+                                    {"stop_reason", ra.stopReason}};
+        if (!ra.foldFound) {
+            rep.failed = true;
+            rep.stopReason = "the quasi-static branch ended before its fold: " + ra.stopReason;
+            rep.lines.push_back("cycle branch (contact modes quasi-static): " +
+                                std::to_string(ra.points.size()) + " orbits; " + ra.stopReason);
+            writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
+            return rep;
+        }
+        if (o.exact)
+            rep.lines.push_back("fold of the branch with the undamped modes quasi-static: " +
+                                fmt("%.3f", ra.foldP) + " m/s (" +
+                                std::to_string(ra.points.size()) +
+                                " orbits; an approximation used to reach the fold region)");
+        if (!o.exact) {
+            finishReport(ra, "cycle-quasi-static");
+            return rep;
+        }
+        // Restart: the last point before the fold at least 2 m/s above it.
+        const OrbitPoint* pick = &ra.points.front();
+        for (const OrbitPoint& q : ra.points) {
+            if (q.p < ra.foldP + 2.0) break;
+            pick = &q;
+        }
+        startSpeed = pick->p;
+        startY = pick->y0;
+        startT = pick->period_s;
+        branchName = "cycle";
+    }
+    OrbitPoint start;
+    try {
+        start = solveOrbit(workers, startSpeed, startY, startT, cs, -1.0);
+    } catch (const SolverError& e) {
+        throw startFailure(e.what(), startSpeed);
+    }
+    say((phaseA ? "phase B: the full model from " : "continuation from ") +
+        fmt("%.2f", startSpeed) + " m/s (" + std::to_string(o.threads) + " threads) ...");
+    const ContinuationResult cr = continueOrbit(workers, start, cs);
+    finishReport(cr, "cycle");
+    return rep;
+}
+
+}  // namespace bogie
