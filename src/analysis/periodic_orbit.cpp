@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 
 namespace bogie {
 
@@ -17,11 +18,7 @@ namespace {
 using Vec = Eigen::VectorXd;
 using Mat = Eigen::MatrixXd;
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatNumber(f, v); }
 
 // Runs body(worker, i) for i in [0, count), worker k taking i = k, k + w, ... on its own thread.
 // The first exception of any worker is rethrown after all have finished.

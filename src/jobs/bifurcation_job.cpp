@@ -9,6 +9,7 @@
 #include "bogie/analysis/bifurcation.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/io/csv_writer.h"
 #include "bogie/io/gnuplot.h"
 #include "bogie/io/result_writer.h"
@@ -18,11 +19,7 @@ namespace bogie {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatNumber(f, v); }
 
 // The coordinates whose amplitude branches.csv reports: each wheelset's lateral and yaw.
 std::vector<int> amplitudeCoordinates(const StateLayout& l) {

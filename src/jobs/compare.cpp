@@ -12,6 +12,7 @@
 #include "bogie/analysis/simulation.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/common/paths.h"
 #include "bogie/io/csv_writer.h"
 #include "bogie/io/gnuplot.h"
@@ -23,11 +24,7 @@ namespace bogie {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatNumber(f, v); }
 
 // The unit a state is shown in (mm, mrad, mm/s, mrad/s; a first-order rad/s such as the spin
 // perturbation in rad/s) and the factor from its SI value.

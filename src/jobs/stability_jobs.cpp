@@ -11,6 +11,7 @@
 #include "bogie/analysis/signal.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/common/names.h"
 #include "bogie/io/csv_writer.h"
 #include "bogie/io/result_writer.h"
@@ -36,11 +37,7 @@ HuntingDetector huntingDetectorOf(const Scenario& s, const StateLayout& layout) 
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+std::string fmt(const char* f, double v) { return formatNumber(f, v); }
 
 OperatingProgram constantProgram(const Scenario& s) {
     OperatingProgram p;

@@ -62,8 +62,6 @@ double amplitudeFromFoldState(const std::string& dir, double speed_mps, double d
     return huntingAmplitude(rec, 1.0, {m.model->layout().find("q1")});
 }
 
-}  // namespace
-
 // The fold (saddle-node of cycles) is the nonlinear critical speed. The continuation follows the
 // bogie with its undamped contact modes quasi-static (bifurcation_job.h), which moves the fold:
 // measured, 53.57 m/s against the full model's collapse at 54.07 m/s on a ramp at -0.05 m/s per s
@@ -71,10 +69,7 @@ double amplitudeFromFoldState(const std::string& dir, double speed_mps, double d
 // to 3.5 mm within 0.05 m/s). The test holds the approximation to what was measured: the fold
 // below the full model's collapse, by less than 0.7 m/s (the issue asks 0.3 m/s of the exact
 // fold: not met yet, README).
-TEST(Bifurcation, FoldOfTheQuasiStaticBranchAgainstAVerySlowRamp) {
-    const Diagram& d = straightFromNear();
-    ASSERT_TRUE(d.report.foldFound) << d.report.stopReason;
-    EXPECT_FALSE(d.report.failed);
+void checkFoldAgainstAVerySlowRamp(const Diagram& d) {
     const Scenario s =
         loadScenario(kStraight, {"initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv"});
     ModelSetup m = buildModel(s);
@@ -96,9 +91,7 @@ TEST(Bifurcation, FoldOfTheQuasiStaticBranchAgainstAVerySlowRamp) {
 // From the cycle at the fold, 1 m/s above it the bogie keeps hunting (the stable cycle exists
 // there and the fold's orbit lies in its basin); 1 m/s below it there is no cycle and the motion
 // dies. Thresholds as the issue's acceptance: above 3 mm, below 1 mm after 30 s.
-TEST(Bifurcation, FoldStateHuntsAboveTheFoldAndDiesBelowIt) {
-    const Diagram& d = straightFromNear();
-    ASSERT_TRUE(d.report.foldFound) << d.report.stopReason;
+void checkFoldState(const Diagram& d) {
     EXPECT_GT(amplitudeFromFoldState(d.dir, d.report.fold_mps + 1.0, 30.0), 3e-3);
     EXPECT_LT(amplitudeFromFoldState(d.dir, d.report.fold_mps - 1.0, 30.0), 1e-3);
 }
@@ -106,8 +99,7 @@ TEST(Bifurcation, FoldStateHuntsAboveTheFoldAndDiesBelowIt) {
 // The Hopf point of the equilibrium branch is `eigen`'s linear critical speed (117.28 m/s over
 // 100:0.5:130, README), by the same bisection; the short variant's 40-55 m/s does not reach it,
 // and its equilibria are all stable (the subcritical case: the cycle coexists with them).
-TEST(Bifurcation, EquilibriumBranchBelowTheHopfPointIsStable) {
-    const Diagram& d = straightFromNear();
+void checkEquilibriumBranch(const Diagram& d) {
     EXPECT_FALSE(d.report.hopfFound);  // 40-55 m/s: below the Hopf point
     const auto lines = bogie::test::readLines(d.dir + "/branches.csv");
     ASSERT_GT(lines.size(), 12u);
@@ -123,6 +115,28 @@ TEST(Bifurcation, EquilibriumBranchBelowTheHopfPointIsStable) {
         EXPECT_EQ(f[8], "1") << l;
     }
     EXPECT_EQ(equilibria, 9);  // 40, 42, ..., 54, 55
+}
+
+}  // namespace
+
+// One test for the continuation's checks (ctest runs each test in its own process: the ~100 s
+// continuation is computed once).
+TEST(Bifurcation, StraightTrackShortVariant) {
+    const Diagram& d = straightFromNear();
+    ASSERT_TRUE(d.report.foldFound) << d.report.stopReason;
+    EXPECT_FALSE(d.report.failed);
+    {
+        SCOPED_TRACE("fold against a very slow ramp");
+        checkFoldAgainstAVerySlowRamp(d);
+    }
+    {
+        SCOPED_TRACE("the fold's state above and below the fold");
+        checkFoldState(d);
+    }
+    {
+        SCOPED_TRACE("equilibrium branch");
+        checkEquilibriumBranch(d);
+    }
 }
 
 TEST(BifurcationCli, NoCycleAtTheStartSpeedIsASolverFailure) {
