@@ -264,10 +264,12 @@ int runCritical(const CriticalOptions& o) {
             std::cerr << "error: no fold found: " << rep.stopReason << "\n";
             return kExitSolverFailure;
         }
+        const bool quasiStatic =
+            rep.json.value("reported_branch", std::string()) == "cycle-quasi-static";
         std::printf(
             "nonlinear critical speed: %.2f m/s (measured: the fold of the hunting "
-            "cycle, by continuation)\n",
-            rep.fold_mps);
+            "cycle, by continuation%s)\n",
+            rep.fold_mps, quasiStatic ? ", undamped contact modes quasi-static" : "");
         return kExitOk;
     }
     ProgressBar bar("critical-speed", o.quiet);
