@@ -28,7 +28,6 @@ void VehicleShooting::setSpeed(double v) {
 
 void VehicleShooting::flow(double v, const Eigen::VectorXd& y0, double T, Eigen::VectorXd& yT) {
     setSpeed(v);
-    ++m_flows;
     m_integrator.initialize(0.0, y0);
     yT = m_integrator.advanceTo(T);
 }

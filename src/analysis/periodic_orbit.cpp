@@ -74,7 +74,7 @@ Vec restrict(const Vec& v, const std::vector<int>& mon) {
 }
 
 Linearization linearize(const std::vector<ShootingProblem*>& workers, double p, const Vec& yFull,
-                        double T, const ContinuationSettings& s, bool withP = true) {
+                        double T, const ContinuationSettings& s) {
     const int n = static_cast<int>(yFull.size());
     const std::vector<int> mon = monitoredIndices(s, n);
     const int m = static_cast<int>(mon.size());
@@ -89,7 +89,7 @@ Linearization linearize(const std::vector<ShootingProblem*>& workers, double p, 
     const Vec phi = restrict(L.phiFull, mon);
     L.M.resize(m, m);
     L.phiP = Vec::Zero(m);
-    parallelFor(workers, withP ? m + 1 : m, [&](ShootingProblem& w, int j) {
+    parallelFor(workers, m + 1, [&](ShootingProblem& w, int j) {
         Vec yT(n);
         if (j < m) {
             Vec y = yBase;
@@ -328,7 +328,7 @@ Corrected correct(const std::vector<ShootingProblem*>& workers, const Vec& zPred
 }
 
 struct Counts {
-    int realPositive = 0, realNegative = 0, complexPairs = 0;
+    int realNegative = 0, complexPairs = 0;
 };
 
 Counts outside(const OrbitPoint& o) {
@@ -337,7 +337,7 @@ Counts outside(const OrbitPoint& o) {
         const auto mu = o.multipliers[j];
         if (std::abs(mu) <= 1.0 || o.neutralMultiplier[static_cast<std::size_t>(j)]) continue;
         if (std::abs(mu.imag()) < 1e-9 * std::abs(mu) + 1e-12) {
-            (mu.real() > 0 ? c.realPositive : c.realNegative)++;
+            if (mu.real() < 0) c.realNegative++;
         } else if (mu.imag() > 0) {
             c.complexPairs++;
         }
@@ -348,12 +348,6 @@ Counts outside(const OrbitPoint& o) {
 double tangentP(const OrbitPoint& o) { return o.tangent[o.tangent.size() - 1]; }
 
 }  // namespace
-
-Eigen::MatrixXd monodromyMatrix(const std::vector<ShootingProblem*>& workers, double p,
-                                const Eigen::VectorXd& y0, double T_s,
-                                const ContinuationSettings& s) {
-    return linearize(workers, p, y0, T_s, s, false).M;
-}
 
 OrbitPoint solveOrbit(const std::vector<ShootingProblem*>& workers, double p,
                       const Eigen::VectorXd& y0, double T_s, const ContinuationSettings& s,

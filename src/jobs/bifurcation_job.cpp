@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "bogie/analysis/bifurcation.h"
+#include "bogie/analysis/signal.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
 #include "bogie/common/format.h"
@@ -31,10 +32,9 @@ std::vector<int> amplitudeCoordinates(const StateLayout& l) {
     return c;
 }
 
+// Half peak-to-peak of state i over a whole recording (signal.h's halfRange: NaN stays NaN).
 double halfRangeOf(const TrajectoryRecorder& r, int i) {
-    double lo = r.y.front()[i], hi = lo;
-    for (const auto& y : r.y) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
-    return 0.5 * (hi - lo);
+    return halfRange(r.t, r.series(i), r.t.front(), r.t.back());
 }
 
 void plotDiagram(const std::string& dir, const BifurcationReport& rep, double rampSpeed,
@@ -160,13 +160,12 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     base.speed_mps = from;
     const int lat = layout.wheelsets.front().lateral;
     const int section = lat;
-    double sectionValue = 0;  // the equilibrium's lateral at the start speed
-    {
-        const EigenPoint* near = nullptr;
-        for (const EigenPoint& e : lin.result.scan)
-            if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
-        if (near) sectionValue = near->equilibrium.y[lat];
-    }
+    // The equilibrium nearest the start speed: its lateral is the section's value, its modes say
+    // which coordinates are neutral (below).
+    const EigenPoint* near = nullptr;
+    for (const EigenPoint& e : lin.result.scan)
+        if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
+    const double sectionValue = near ? near->equilibrium.y[lat] : 0.0;
     const HuntingDetector detector = huntingDetectorOf(s, layout);
     StateVector y0 = initialState(s, layout);
     if (y0.isZero()) y0[lat] = 1e-3;
@@ -227,9 +226,6 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         // at 56 m/s: 1.0000 for q14, 1.05-1.27 for the contact modes, against 0.996 from their
         // damping) and do not decide the stability of the hunting cycle.
         cs.neutral.assign(static_cast<std::size_t>(layout.size()), false);
-        const EigenPoint* near = nullptr;
-        for (const EigenPoint& e : lin.result.scan)
-            if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
         std::vector<std::string> excluded;
         auto isHuntingCoordinate = [&layout](int j) {
             for (const WheelsetInfo& w : layout.wheelsets)

@@ -39,14 +39,12 @@ class VehicleShooting : public ShootingProblem {
     /// report's bogie it also moves the fold of the hunting cycle by 0.5 m/s (53.57 against the
     /// full model's 54.1 m/s), so the job uses it only to follow the branch to near its fold.
     void setSlaved(const std::vector<int>& positions) { m_slaved = positions; }
-    long flows() const { return m_flows; }
 
   private:
     void setSpeed(double v);
     BogieModel& m_model;
     TimeIntegrator& m_integrator;
     OperatingPoint m_base;
-    long m_flows = 0;
     std::vector<int> m_slaved;
     Eigen::VectorXd m_f;
 };

@@ -163,9 +163,4 @@ OrbitPoint solveOrbit(const std::vector<ShootingProblem*>& workers, double p,
 ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
                                  const OrbitPoint& start, const ContinuationSettings& s);
 
-/// The monodromy matrix at (y0, T, p) by forward differences (see above).
-Eigen::MatrixXd monodromyMatrix(const std::vector<ShootingProblem*>& workers, double p,
-                                const Eigen::VectorXd& y0, double T_s,
-                                const ContinuationSettings& s);
-
 }  // namespace bogie

@@ -11,7 +11,7 @@ namespace bogie {
 
 struct Spectrum {
     std::vector<double> frequency_Hz;
-    std::vector<double> power;   ///< one-sided PSD [unit^2/Hz]
+    std::vector<double> power;  ///< one-sided PSD [unit^2/Hz]
     double dominant_Hz = 0;
 };
 
