@@ -29,3 +29,13 @@ add_test(NAME example_en15302_benchmark
          COMMAND en15302_benchmark ${PROJECT_SOURCE_DIR}/tests/data/en15302
                  ${CMAKE_BINARY_DIR}/example-output/en15302_benchmark)
 set_tests_properties(example_en15302_benchmark PROPERTIES LABELS example TIMEOUT 300)
+
+# The parametric study (k1 and D6, linear and nonlinear critical speeds: about 80 s in full);
+# ctest runs 2 points per axis, linear critical speeds only.
+add_executable(parameter_study parameter_study.cpp)
+target_link_libraries(parameter_study PRIVATE bogie_jobs bogie_warnings)
+target_compile_definitions(parameter_study PRIVATE BOGIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(parameter_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+add_test(NAME example_parameter_study
+         COMMAND parameter_study 2 ${CMAKE_BINARY_DIR}/example-output/parameter_study reference linear)
+set_tests_properties(example_parameter_study PROPERTIES LABELS example TIMEOUT 300)

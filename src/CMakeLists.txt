@@ -97,7 +97,8 @@ bogie_library(bogie_jobs
   jobs/stability_jobs.cpp
   jobs/sweep.cpp
   jobs/compare.cpp
-  jobs/bifurcation_job.cpp)
+  jobs/bifurcation_job.cpp
+  jobs/grid_sweep.cpp)
 target_link_libraries(bogie_jobs PUBLIC bogie_io bogie_multibody Threads::Threads)
 
 add_executable(bogie

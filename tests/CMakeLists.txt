@@ -15,7 +15,7 @@ bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cp
 bogie_add_test(test_scenario scenario/test_scenario.cpp)
 bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
-bogie_add_test(test_sweep stability/test_sweep.cpp)
+bogie_add_test(test_sweep stability/test_sweep.cpp stability/test_grid_sweep.cpp)
 bogie_add_test(test_periodic_orbit stability/test_periodic_orbit.cpp)
 # The bogie's bifurcation diagram (about 70 s): label 'long', so that the sanitizer pass of
 # .ci/run (label 'unit') leaves it out; the README's test command runs it.

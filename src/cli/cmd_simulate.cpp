@@ -115,7 +115,11 @@ int runSimulate(const SimulateOptions& o) {
         {"bogie_version", BOGIE_VERSION},
         {"scenario", {{"file", s.source}, {"name", s.name}}},
         {"model", m.model->name()},
-        {"parameter_set", {{"name", m.parameters.name}, {"file", m.parameters.source}}},
+        {"parameter_set",
+         {{"name", m.parameters.name},
+          {"file", m.parameters.source},
+          {"overrides", s.parameterOverrides},
+          {"values", m.parameters.values}}},  // the effective set, overrides applied
         {"table", m.tablePath},
         {"solver", solverJson(m)},
         {"speed_mps", op0.speed_mps},

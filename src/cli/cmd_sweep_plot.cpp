@@ -6,6 +6,7 @@
 #include "bogie/common/errors.h"
 #include "bogie/io/gnuplot.h"
 #include "bogie/io/result_plots.h"
+#include "bogie/jobs/grid_sweep.h"
 #include "bogie/jobs/model_registry.h"
 #include "bogie/jobs/sweep.h"
 #include "bogie/scenario/scenario.h"
@@ -35,6 +36,15 @@ void printPoint(const SweepPoint& p, int done, int total, bool resumed) {
     std::cerr << b;
 }
 
+void parseShard(const std::string& shard, int& index, int& count) {
+    if (shard.empty()) return;
+    char tail = 0;
+    if (std::sscanf(shard.c_str(), "%d/%d%c", &index, &count, &tail) != 2 || count < 1 ||
+        index < 1 || index > count) {
+        throw UsageError("--shard '" + shard + "': expected i/n with 1 <= i <= n, e.g. 2/4");
+    }
+}
+
 int runSweep(const SweepOptions& o) {
     SweepSettings s;
     s.scenarioPath = o.scenario;
@@ -62,11 +72,96 @@ int runSweep(const SweepOptions& o) {
     return kExitOk;
 }
 
+struct GridOptions {
+    std::string scenario, model, out, shard, compute;
+    std::vector<std::string> grids, sets;
+    int jobs = 1;
+    bool noPlots = false;
+};
+
+void printGridPoint(const std::vector<GridAxis>& axes, const GridPointResult& p, int done,
+                    int total, bool resumed) {
+    std::string line = "[" + std::to_string(done) + "/" + std::to_string(total) + "] #" +
+                       std::to_string(p.index) + " ";
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+        line += (a ? ", " : "") + axes[a].key + "=" + p.values[a];
+    }
+    line += ":";
+    char b[120];
+    for (const auto& [name, v] : p.columns) {
+        std::snprintf(b, sizeof b, " %s %.6g", name.c_str(), v);
+        line += b;
+    }
+    std::snprintf(b, sizeof b, " (%.1f s)", p.wall_s);
+    line += b;
+    if (resumed) line += " (already done, resumed)";
+    if (!p.message.empty()) line += " -- " + p.message;
+    std::cerr << line << std::endl;
+}
+
+int runGrid(const GridOptions& o) {
+    if (o.scenario.empty()) {
+        throw UsageError(
+            "bogie sweep: give a SCENARIO with --grid KEY=START:STEP:END and --compute Q, or a "
+            "subcommand (critical-speeds, merge); see bogie sweep --help");
+    }
+    if (o.grids.empty()) throw UsageError("bogie sweep: give at least one --grid KEY=RANGE");
+    if (o.compute.empty()) throw UsageError("bogie sweep: give --compute QUANTITY[,QUANTITY...]");
+    if (o.out.empty()) throw UsageError("bogie sweep: give --out DIR");
+    GridSweepSettings s;
+    s.scenarioPath = o.scenario;
+    s.overrides = o.sets;
+    s.model = o.model;
+    for (const auto& g : o.grids) s.axes.push_back(parseGridAxis(g));
+    s.quantities = parseQuantities(o.compute);
+    s.jobs = o.jobs;
+    s.outDir = o.out;
+    parseShard(o.shard, s.shardIndex, s.shardCount);
+    const auto points = runGridSweep(s, [&s](const GridPointResult& p, int d, int t, bool r) {
+        printGridPoint(s.axes, p, d, t, r);
+    });
+    int failed = 0;
+    for (const auto& p : points) failed += p.message.empty() ? 0 : 1;
+    std::cout << points.size() << " points" << (s.shardCount > 1 ? " (this shard)" : "") << ", "
+              << failed << " with a message; results in " << o.out << "/sweep.csv\n";
+    if (!o.noPlots && gnuplotAvailable()) {
+        for (const auto& f : plotGridSweep(o.out)) std::cout << "figure: " << f << "\n";
+    }
+    return kExitOk;
+}
+
 }  // namespace
 
 void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
-    CLI::App* sweep = app.add_subcommand("sweep", "Parameter sweeps");
-    sweep->require_subcommand(1);
+    CLI::App* sweep = app.add_subcommand(
+        "sweep",
+        "Parametric studies: SCENARIO --grid KEY=START:STEP:END [--grid ...] --compute Q[,Q] "
+        "--out DIR (KEY any dotted scenario key or parameters.KEY; lists a|b|c for text keys; "
+        "Q: linear-critical-speed, nonlinear-critical-speed, fold, equilibrium, limit-cycle); "
+        "parallel, resumable, shardable. Subcommands: critical-speeds (against radius, Fig. "
+        "5.21), merge");
+    sweep->require_subcommand(0, 1);
+    {
+        auto o = std::make_shared<GridOptions>();
+        sweep->add_option("SCENARIO", o->scenario, "scenario YAML file");
+        sweep->add_option("--grid", o->grids,
+                          "KEY=START:STEP:END, KEY=VALUE or KEY=a|b|c (repeat for a 2-D map); "
+                          "e.g. parameters.k1_N_per_m=1.5e6:0.5e6:3.5e6");
+        sweep->add_option("--compute", o->compute,
+                          "quantities, comma-separated: linear-critical-speed, "
+                          "nonlinear-critical-speed, fold, equilibrium, limit-cycle");
+        sweep->add_option("--jobs,-j", o->jobs, "worker threads")->check(CLI::Range(1, 256));
+        sweep->add_option("--shard", o->shard, "i/n: run only points with index = i-1 mod n");
+        sweep->add_option("--model", o->model, modelOptionHelp())
+            ->check(CLI::IsMember(modelNames()));
+        sweep->add_option("--out", o->out, "output folder (created; rerun to resume)");
+        sweep->add_option("--set", o->sets, "override a scenario value: KEY=VALUE");
+        sweep->add_flag("--no-plots", o->noPlots, "no PNG figure");
+        sweep->callback([&ctx, o, sweep]() {
+            if (!sweep->get_subcommands().empty()) return;  // critical-speeds or merge
+            ctx.action = [o]() { return runGrid(*o); };
+        });
+    }
     {
         auto o = std::make_shared<SweepOptions>();
         CLI::App* sub = sweep->add_subcommand(
@@ -91,6 +186,16 @@ void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
         sub->add_option("--out", *out, "merged folder")->required();
         sub->callback([&ctx, dirs, out]() {
             ctx.action = [dirs, out]() {
+                if (!dirs->empty() && isGridSweepFolder(dirs->front())) {
+                    const auto pts = mergeGridSweep(*dirs, *out);
+                    std::cout << "merged " << pts.size() << " points into " << *out
+                              << "/sweep.csv\n";
+                    if (gnuplotAvailable()) {
+                        for (const auto& f : plotGridSweep(*out))
+                            std::cout << "figure: " << f << "\n";
+                    }
+                    return static_cast<int>(kExitOk);
+                }
                 const auto pts = mergeSweep(*dirs, *out);
                 std::cout << "merged " << pts.size() << " points into " << *out
                           << "/critical_speeds.csv\n";
@@ -106,6 +211,10 @@ void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
         sub->add_option("DIR", *dir, "result folder")->required();
         sub->callback([&ctx, dir]() {
             ctx.action = [dir]() {
+                if (isGridSweepFolder(*dir)) {
+                    for (const auto& f : plotGridSweep(*dir)) std::cout << "figure: " << f << "\n";
+                    return static_cast<int>(kExitOk);
+                }
                 std::vector<std::string> notes;
                 for (const auto& f : plotResultFolder(*dir, &notes)) {
                     std::cout << "figure: " << f << "\n";

@@ -24,8 +24,17 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 std::vector<std::string> closestNames(const std::string& name,
                                       const std::vector<std::string>& known, std::size_t n) {
+    // Distances in half edits: a name that lacks only its unit suffix (`speed` for `speed_mps`),
+    // or has one more, counts half an edit, closer than any misspelling.
+    auto unitOnly = [](const std::string& shorter, const std::string& longer) {
+        return !shorter.empty() && longer.size() > shorter.size() + 1 &&
+               longer.compare(0, shorter.size(), shorter) == 0 && longer[shorter.size()] == '_';
+    };
     std::vector<std::pair<std::size_t, std::size_t>> d;  // distance, position in known
-    for (std::size_t i = 0; i < known.size(); ++i) d.push_back({editDistance(name, known[i]), i});
+    for (std::size_t i = 0; i < known.size(); ++i) {
+        const bool unit = unitOnly(name, known[i]) || unitOnly(known[i], name);
+        d.push_back({unit ? 1 : 2 * editDistance(name, known[i]), i});
+    }
     std::stable_sort(d.begin(), d.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
     std::vector<std::string> out;

@@ -36,7 +36,7 @@ ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
     ModelSetup m;
     const ModelKind& kind = modelKind(modelOverride.empty() ? s.model : modelOverride);
     m.kind = kind.name;
-    m.parameters = loadParameters(s.parameters);
+    m.parameters = effectiveParameters(s);
     m.tablePath = resolveTablePath(s.table);
     auto table = std::make_shared<RsgeoTable>(RsgeoTable::read(m.tablePath));
     m.warnings = table->warnings();

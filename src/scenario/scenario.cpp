@@ -55,9 +55,11 @@ struct Ctx {
                 for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
                 const std::string full = where.empty() ? k : where + "." + k;
                 const int l = line(kv.first);
+                const std::vector<std::string> names(allowed.begin(), allowed.end());
                 throw InputError(path, l,
                                  "unknown key '" + full + "' (allowed" +
-                                     (where.empty() ? "" : " in " + where) + ": " + list + ")");
+                                     (where.empty() ? "" : " in " + where) + ": " + list + "); " +
+                                     didYouMean(k, names) + (l == 0 ? " (from --set)" : ""));
             }
         }
     }
@@ -75,6 +77,10 @@ std::string applyOverride(YAML::Node& root, const std::string& assignment) {
     std::stringstream ss(key);
     std::string part;
     while (std::getline(ss, part, '.')) parts.push_back(part);
+    // `parameters` names the set (a scalar); `parameters.KEY` overrides one of its values.
+    if (parts.size() == 2 && parts[0] == "parameters") parts[0] = "parameter_overrides";
+    std::string stored;
+    for (const auto& q : parts) stored += (stored.empty() ? "" : ".") + q;
     YAML::Node parsed;
     try {
         parsed = YAML::Load(value);
@@ -96,7 +102,7 @@ std::string applyOverride(YAML::Node& root, const std::string& assignment) {
         chain.push_back(child);
     }
     chain.back()[parts.back()] = parsed;
-    return key;
+    return stored;
 }
 
 }  // namespace
@@ -152,7 +158,7 @@ Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::s
     c.onlyKeys(root, "",
                {"name", "description", "model", "parameters", "table", "track", "speed_mps",
                 "end_time_s", "output_step_s", "initial", "ramps", "solver", "model_file",
-                "analysis", "table_interpolation", "simbody_solver"});
+                "analysis", "table_interpolation", "simbody_solver", "parameter_overrides"});
     Scenario s;
     s.source = path;
     s.name = std::filesystem::path(path).stem().string();
@@ -167,6 +173,20 @@ Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::s
     }
     if (root["parameters"]) s.parameters = c.text(root["parameters"], "parameters");
     if (root["table"]) s.table = c.text(root["table"], "table");
+    if (const YAML::Node po = root["parameter_overrides"]) {
+        // the keys are checked against the parameter set when the model is built
+        if (!po.IsMap()) {
+            c.fail(po, "parameter_overrides", "must be a mapping, e.g. {k1_N_per_m: 3.646e6}");
+        }
+        for (const auto& kv : po) {
+            const std::string k = kv.first.as<std::string>();
+            const std::string full = "parameter_overrides." + k;
+            const double v = c.number(kv.second, full);
+            if (!std::isfinite(v)) c.fail(kv.second, full, "must be a finite number");
+            s.parameterOverrides[k] = v;
+            s.parameterOverrideLines[k] = c.overridden.count(full) ? 0 : c.line(kv.first);
+        }
+    }
     if (root["table_interpolation"]) {
         s.tableInterpolation = c.text(root["table_interpolation"], "table_interpolation");
         if (s.tableInterpolation != "linear" && s.tableInterpolation != "cubic") {
@@ -457,6 +477,26 @@ StateVector readStateFile(const std::string& path, const StateLayout& layout, do
     }
     if (t_s) *t_s = values[0];
     return y;
+}
+
+BogieParameters effectiveParameters(const Scenario& s) {
+    BogieParameters p = loadParameters(s.parameters);
+    std::vector<std::string> keys;
+    for (const auto& kv : p.values) keys.push_back(kv.first);
+    for (const auto& [key, v] : s.parameterOverrides) {
+        if (!p.has(key)) {
+            const auto it = s.parameterOverrideLines.find(key);
+            const int line = it == s.parameterOverrideLines.end() ? 0 : it->second;
+            throw InputError(s.source, line,
+                             "parameter_overrides." + key + ": the parameter set '" + p.name +
+                                 "' (" + p.source + ") has no key '" + key + "' (" +
+                                 didYouMean(key, keys) + ")" +
+                                 (line == 0 ? " (from --set parameters." + key + "=...)" : ""));
+        }
+        p.set(key, v);
+        p.lines[key] = 0;
+    }
+    return p;
 }
 
 StateVector initialState(const Scenario& s, const StateLayout& layout) {

@@ -121,7 +121,7 @@ TEST(CliSkeleton, HelpVersionAndUsageErrors) {
                 {"equilibrium", "Steady state of a scenario"},
                 {"eigen", "Eigenvalues at the equilibrium against speed"},
                 {"critical-speed", "Nonlinear critical speed"},
-                {"sweep", "Parameter sweeps"},
+                {"sweep", "Parametric studies"},
                 {"compare", "Run two models on a scenario"},
                 {"plot", "PNG figures"}};
     for (const auto& s : subs) {

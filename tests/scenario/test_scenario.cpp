@@ -71,11 +71,44 @@ TEST(Scenario, SetOverridesDottedKeys) {
     EXPECT_EQ(s.initialOverrides.at("q3"), 0.002);
 }
 
+// `parameter_overrides` in the file and `--set parameters.KEY=VALUE` replace values of the named
+// set, the set's other values kept; `--set parameters=NAME` still names the set.
+TEST(Scenario, ParameterOverrides) {
+    test::TempDir d;
+    const auto p = writeScenario(
+        d, "speed_mps: 30\nend_time_s: 1\nparameter_overrides: {k1_N_per_m: 3.0e6}\n");
+    const BogieParameters fromFile = effectiveParameters(loadScenario(p));
+    const BogieParameters report = loadParameters("report");
+    EXPECT_EQ(fromFile.k1_N_per_m, 3.0e6);
+    EXPECT_EQ(fromFile.value("k1_N_per_m"), 3.0e6);
+    EXPECT_EQ(fromFile.k2_N_per_m, report.k2_N_per_m);
+    const BogieParameters fromSet = effectiveParameters(
+        loadScenario(p, {"parameters.D6_N_m_s_per_rad=2.5e5", "parameters.k1_N_per_m=4e6"}));
+    EXPECT_EQ(fromSet.D6_N_m_s_per_rad, 2.5e5);
+    EXPECT_EQ(fromSet.k1_N_per_m, 4e6);  // --set wins over the file
+    const Scenario corrected = loadScenario(p, {"parameters=corrected"});
+    EXPECT_EQ(corrected.parameters, "corrected");
+    EXPECT_EQ(effectiveParameters(corrected).k1_N_per_m, 3.0e6);
+    EXPECT_EQ(effectiveParameters(corrected).G_Pa, loadParameters("corrected").G_Pa);
+    // a key the set does not have: the scenario's line, the set, the closest keys
+    const auto bad = writeScenario(
+        d, "speed_mps: 30\nend_time_s: 1\nparameter_overrides:\n  k1_N_per_mm: 3.0e6\n", "b.yaml");
+    const std::string msg = errorOf([&] { effectiveParameters(loadScenario(bad)); });
+    EXPECT_THAT(msg, HasSubstr("b.yaml:4: parameter_overrides.k1_N_per_mm: the parameter set "
+                               "'report'"));
+    EXPECT_THAT(msg, HasSubstr("did you mean k1_N_per_m"));
+    EXPECT_THAT(errorOf([&] { effectiveParameters(loadScenario(p, {"parameters.mu_=0.3"})); }),
+                HasSubstr("(from --set parameters.mu_=...)"));
+    EXPECT_THAT(errorOf([&] { loadScenario(p, {"parameters.mu=x"}); }),
+                HasSubstr("must be a number"));
+}
+
 TEST(ScenarioBadInput, UnknownKeysNamed) {
     test::TempDir d;
     EXPECT_THAT(
         errorOf([&] { loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\nspeed: 4\n")); }),
-        HasSubstr(":3: unknown key 'speed'"));
+        ::testing::AllOf(HasSubstr(":3: unknown key 'speed' (allowed: "),
+                         HasSubstr("); did you mean speed_mps")));
     EXPECT_THAT(
         errorOf([&] {
             loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntrack: {radius: 9}\n"));

@@ -9,6 +9,8 @@
 /// description: ...
 /// model: simbody                # simbody (default) | reference
 /// parameters: report            # report | corrected | path to a parameter YAML
+/// parameter_overrides: {k1_N_per_m: 3.646e6}   # values of the parameter set replaced
+/// #   (keys of the set only; `--set parameters.KEY=VALUE` writes here)
 /// table: report-equivalent      # a table name in data/tables or a path
 /// table_interpolation: linear   # linear (the report's find_rsgeodata) | cubic (natural spline)
 /// track: {radius_m: 1000, superelevation_deg: 2}   # no radius_m: straight track
@@ -42,7 +44,8 @@
 /// ```
 /// The speed ramp of the nonlinear search is `ramps.speed_mps.rate` (default -0.5 m/s per s).
 /// Superelevation is limited to |phi| <= 10 deg, the radius must be positive and at least 100 m.
-/// `--set key=value` overrides any value by its dotted name (`--set track.radius_m=2000`).
+/// `--set key=value` overrides any value by its dotted name (`--set track.radius_m=2000`);
+/// `--set parameters.KEY=VALUE` one value of the parameter set (`parameter_overrides.KEY`).
 
 #include <map>
 #include <optional>
@@ -52,6 +55,7 @@
 #include "bogie/common/range.h"  // parseRange, for the analysis ranges
 #include "bogie/models/bogie_model.h"
 #include "bogie/models/time_integrator.h"  // SolverSettings
+#include "bogie/parameters/bogie_parameters.h"
 
 namespace bogie {
 
@@ -78,6 +82,10 @@ struct Scenario {
     std::string model =
         "simbody";  ///< the default model (design card); `reference` for the report's equations
     std::string parameters = "report";
+    /// Values replacing those of the parameter set, by key (checked against the set by
+    /// applyParameterOverrides), and the line of each (0: from --set).
+    std::map<std::string, double> parameterOverrides;
+    std::map<std::string, int> parameterOverrideLines;
     std::string table = "report-equivalent";
     std::string tableInterpolation = "linear";  ///< linear | cubic
     std::string modelFile;           ///< multibody model file (empty: models/cooperrider.urdf)
@@ -103,6 +111,11 @@ struct Scenario {
 /// Reads and validates a scenario file, applying `key=value` overrides (dotted names) first.
 /// @throws InputError naming the file, line and key.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The scenario's parameter set with its `parameter_overrides` applied.
+/// @throws InputError for a key the set does not have (naming the scenario's line or --set, and
+/// the set's closest keys).
+BogieParameters effectiveParameters(const Scenario& s);
 
 /// Builds the initial state of a model: zeros, or the last row of `initialFrom`, then the named
 /// overrides (names of the model's layout).
