@@ -239,3 +239,26 @@ TEST(GridSweep, KilledSweepResumes) {
     EXPECT_NEAR(t.number(1, "lc_frequency_Hz"), 5.669, 1e-3);
     EXPECT_GT(t.number(3, "lc_q1_amplitude_m"), 3e-3);  // 140 m/s: hunting too
 }
+
+// The equilibrium quantity is `bogie equilibrium`'s: at R = 1000 m, 2 deg, 30 m/s (report
+// Fig. 5.13) the front wheelset's outward shift 4.3528 mm, rear 3.5802 mm (the command's printed
+// values, README's table: 4.35 / 3.58 mm), linearly stable; at R = 1500 m a smaller shift.
+TEST(GridSweep, EquilibriumAgainstRadius) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe +
+                             " sweep " BOGIE_SOURCE_DIR "/examples/scenarios/curve-r1000.yaml"
+                             " --model reference --grid track.radius_m=1000:500:1500"
+                             " --compute equilibrium --no-plots --out " +
+                             d.file("eq"),
+                         out),
+              0)
+        << out;
+    const bogie::test::CsvTable t(d.file("eq/sweep.csv"));
+    ASSERT_EQ(t.size(), 2u);
+    EXPECT_NEAR(t.number(0, "eq_q1_m"), 4.3528e-3, 1e-7);  // printed to 0.1 um
+    EXPECT_NEAR(t.number(0, "eq_q3_m"), 3.5802e-3, 1e-7);
+    EXPECT_EQ(t.number(0, "eq_stable"), 1);
+    EXPECT_LT(t.number(0, "eq_residual"), 1e-8);
+    EXPECT_LT(t.number(1, "eq_q1_m"), t.number(0, "eq_q1_m") - 5e-4);
+}
