@@ -80,6 +80,26 @@ target_compile_options(bogie_simbody INTERFACE -UNDEBUG)
 
 configure_file(include/bogie/version.h.in ${CMAKE_BINARY_DIR}/generated/bogie/version.h @ONLY)
 
+# The Python module (python/, pybind11): on by default when Debian's pybind11-dev and Python's
+# headers are found, off in the sanitizer and fuzzing builds (an instrumented module cannot be
+# loaded by an uninstrumented interpreter). Debian's /usr/bin/python3 is preferred, because
+# Debian's python3-numpy and python3-pytest are installed for it.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+set(BOGIE_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND Python_FOUND AND NOT BOGIE_SANITIZE AND NOT BOGIE_FUZZ)
+  set(BOGIE_PYTHON_DEFAULT ON)
+endif()
+option(BOGIE_PYTHON "Build the Python module (build/python)" ${BOGIE_PYTHON_DEFAULT})
+if(BOGIE_PYTHON)
+  # the static libraries go into the module: position-independent code
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(src)
 
 if(BOGIE_BUILD_TESTS)
@@ -89,6 +109,9 @@ if(BOGIE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(examples)
+if(BOGIE_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): its pytest suite is a ctest test
+endif()
 if(BOGIE_FUZZ)
   add_subdirectory(fuzz)
 endif()
