@@ -30,7 +30,7 @@ add_test(NAME example_en15302_benchmark
                  ${CMAKE_BINARY_DIR}/example-output/en15302_benchmark)
 set_tests_properties(example_en15302_benchmark PROPERTIES LABELS example TIMEOUT 300)
 
-# The parametric study (k1 and D6, linear and nonlinear critical speeds: about 80 s in full);
+# The parametric study (k1 and D6, linear and nonlinear critical speeds: 125 s in full);
 # ctest runs 2 points per axis, linear critical speeds only.
 add_executable(parameter_study parameter_study.cpp)
 target_link_libraries(parameter_study PRIVATE bogie_jobs bogie_warnings)

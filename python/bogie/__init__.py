@@ -62,15 +62,16 @@ class Scenario:
 
     def __init__(self, path, model=None, overrides=()):
         self.path = str(path)
-        self.model = model or ""
+        self._model_override = model or ""
         self.overrides = list(overrides)
-        self._info = _bogie.load_scenario(self.path, self.overrides, self.model)
+        self._info = _bogie.load_scenario(self.path, self.overrides, self._model_override)
+        self.model = self._info["model"]  # the override, else the file's
 
     def with_values(self, values):
         """A new scenario with dotted keys overridden, e.g. {'end_time_s': 2.0,
         'track.radius_m': 2000, 'parameters.k1_N_per_m': 3.646e6} (the keys of `--set`)."""
         extra = [f"{k}={_value_text(v)}" for k, v in dict(values).items()]
-        return Scenario(self.path, self.model, self.overrides + extra)
+        return Scenario(self.path, self._model_override, self.overrides + extra)
 
     def __getattr__(self, name):
         info = self.__dict__.get("_info")
@@ -83,7 +84,7 @@ class Scenario:
                 f"overrides={self.overrides!r})")
 
     def _args(self):
-        return self.path, self.overrides, self.model
+        return self.path, self.overrides, self._model_override
 
 
 def load_scenario(path, model=None):

@@ -10,6 +10,7 @@ import re
 import signal
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -35,6 +36,7 @@ def straight():
 def test_scenario_values_and_overrides(straight):
     assert straight.speed_mps == 130
     assert straight.model == "reference"
+    assert bogie.load_scenario(STRAIGHT).model == "reference"  # the file's model: reference"
     assert straight.radius_m is None
     s = straight.with_values({"track.radius_m": 2000, "parameters.k1_N_per_m": 3.646e6,
                               "end_time_s": 2.0})
@@ -131,9 +133,9 @@ def test_input_errors_name_file_and_line(tmp_path):
 # A derailment raises DerailmentError with the time and wheelset, as the command exits 3: the
 # report's bogie at 145 m/s reaches the table's +-17 mm (tests/stability/test_grid_sweep and the
 # sweep's limit-cycle column measure the same run).
-def test_derailment_raises_with_time(straight):
+def test_derailment_raises_with_time(straight, tmp_path):
     code, out = run("simulate", STRAIGHT, "--model", "reference", "--set", "speed_mps=145",
-                    "--set", "end_time_s=20", "-q", "--out", "/tmp/bogie-pytest-derail")
+                    "--set", "end_time_s=20", "-q", "--out", str(tmp_path / "derail"))
     assert code == 3, out
     with pytest.raises(bogie.DerailmentError) as e:
         bogie.simulate(straight.with_values({"speed_mps": 145, "end_time_s": 20}))
@@ -188,9 +190,22 @@ def test_conicity_equals_the_command():
         assert f"{c['harmonic'][i]:.4f}" == row[2]
 
 
+# Ctrl-C stops a long run at once (the run of 600 s would take about 30 s): the GIL is released,
+# and the run's progress callback checks Python's signals every 0.1 s.
 def test_ctrl_c_interrupts_a_long_run(straight):
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.monotonic()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         bogie.simulate(straight.with_values({"end_time_s": 600.0}))
     timer.cancel()
+    assert time.monotonic() - t0 < 3.0
+    # and the module still works afterwards
+    assert bogie.simulate(straight.with_values({"end_time_s": 0.01})).t.shape == (11,)
+
+
+def test_bad_speed_lists_are_input_errors(straight):
+    with pytest.raises(bogie.InputError, match="no speeds to scan"):
+        bogie.linear_critical_speed(straight, [])
+    with pytest.raises(bogie.InputError, match="increasing"):
+        bogie.linear_critical_speed(straight, [120, 110])

@@ -64,6 +64,8 @@ while [[ $# -gt 0 ]]; do
     esac
 done
 
+[[ -n $compute ]] || { echo "submit.sh: give --compute QUANTITY[,...] among the sweep's arguments" >&2; exit 2; }
+
 BOGIE=${BOGIE:-$repo/build/bogie}
 [[ $BOGIE == /* ]] || BOGIE=$PWD/$BOGIE
 [[ -x $BOGIE ]] || { echo "submit.sh: $BOGIE is not executable (build first, or set BOGIE)" >&2; exit 1; }

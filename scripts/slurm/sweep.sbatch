@@ -14,7 +14,7 @@
 #   OUT        output folder (required); must be on a file system that every node sees
 #   GRID_ARGS  the remaining sweep options as one string, split at whitespace (no globbing):
 #              e.g. "--model reference --grid parameters.k1_N_per_m=1500000:500000:3500000"
-#   COMPUTE    what to compute at each point (e.g. linear-critical-speed); unset: the command's default
+#   COMPUTE    what to compute at each point (required; e.g. linear-critical-speed)
 #   BOGIE      the bogie binary (default build/bogie, relative to the submit folder = repo root)
 #   NSHARDS    number of shards N (default $SLURM_ARRAY_TASK_COUNT); set it when resubmitting
 #              only some array ids (e.g. --array=3) so that shard 3 stays 3/N
@@ -62,8 +62,8 @@ shard)
     : "${SLURM_ARRAY_TASK_ID:?not an array task: submit with sbatch --array=1-N (or MODE=merge)}"
     nshards=${NSHARDS:-${SLURM_ARRAY_TASK_COUNT:?}}
     read -r -a grid <<<"${GRID_ARGS:-}"  # split at whitespace, no globbing
-    compute=()
-    if [[ -n ${COMPUTE:-} ]]; then compute=(--compute "$COMPUTE"); fi
+    : "${COMPUTE:?COMPUTE (the quantities, e.g. linear-critical-speed) is not set}"
+    compute=(--compute "$COMPUTE")
     set -x
     exec "$BOGIE" sweep "$SCENARIO" "${grid[@]}" "${compute[@]}" \
         --out "$OUT/shard_${SLURM_ARRAY_TASK_ID}" \

@@ -77,6 +77,7 @@ struct GridOptions {
     std::vector<std::string> grids, sets;
     int jobs = 1;
     bool noPlots = false;
+    bool retryFailed = false;
 };
 
 void printGridPoint(const std::vector<GridAxis>& axes, const GridPointResult& p, int done,
@@ -115,6 +116,7 @@ int runGrid(const GridOptions& o) {
     for (const auto& g : o.grids) s.axes.push_back(parseGridAxis(g));
     s.quantities = parseQuantities(o.compute);
     s.jobs = o.jobs;
+    s.retryFailed = o.retryFailed;
     s.outDir = o.out;
     parseShard(o.shard, s.shardIndex, s.shardCount);
     const auto points = runGridSweep(s, [&s](const GridPointResult& p, int d, int t, bool r) {
@@ -157,6 +159,8 @@ void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
         sweep->add_option("--out", o->out, "output folder (created; rerun to resume)");
         sweep->add_option("--set", o->sets, "override a scenario value: KEY=VALUE");
         sweep->add_flag("--no-plots", o->noPlots, "no PNG figure");
+        sweep->add_flag("--retry-failed", o->retryFailed,
+                        "recompute the folder's points that have a message (failed), too");
         sweep->callback([&ctx, o, sweep]() {
             if (!sweep->get_subcommands().empty()) return;  // critical-speeds or merge
             ctx.action = [o]() { return runGrid(*o); };

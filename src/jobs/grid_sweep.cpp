@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -64,14 +65,33 @@ std::vector<std::string> pointOverrides(const GridSweepSettings& s,
     return sets;
 }
 
+/// FNV-1a hash of a file's bytes: sweep.json records the scenario's, so that the folder of a
+/// sweep whose scenario file was edited since is not resumed as the same sweep.
+std::string fileHash(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::uint64_t h = 1469598103934665603ull;
+    char c;
+    while (in.get(c)) {
+        h ^= static_cast<unsigned char>(c);
+        h *= 1099511628211ull;
+    }
+    char b[20];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+
 nlohmann::json gridJson(const GridSweepSettings& s, const std::string& model) {
     nlohmann::json axes = nlohmann::json::array();
     for (const auto& a : s.axes) {
         axes.push_back({{"key", a.key}, {"values", a.values}, {"numeric", a.numeric}});
     }
-    return {
-        {"scenario", s.scenarioPath}, {"overrides", s.overrides},  {"model", model}, {"axes", axes},
-        {"quantities", s.quantities}, {"points", gridSize(s.axes)}};
+    return {{"scenario", s.scenarioPath},
+            {"scenario_fnv1a", fileHash(s.scenarioPath)},
+            {"overrides", s.overrides},
+            {"model", model},
+            {"axes", axes},
+            {"quantities", s.quantities},
+            {"points", gridSize(s.axes)}};
 }
 
 GridSweepSettings gridFromJson(const nlohmann::json& j) {
@@ -183,6 +203,17 @@ void writeCsv(const std::string& dir, const std::vector<GridAxis>& axes,
 
 double orNaN(bool found, double v) { return found ? v : std::nan(""); }
 
+/// The columns of the quantities whose columns do not depend on the model.
+std::vector<const char*> fixedColumns(const std::string& q) {
+    if (q == "linear-critical-speed") return {"linear_critical_speed_mps", "linear_frequency_Hz"};
+    if (q == "nonlinear-critical-speed")
+        return {"nonlinear_critical_speed_mps", "nonlinear_measured", "bifurcation_code"};
+    if (q == "fold")
+        return {"hopf_speed_mps", "hopf_frequency_Hz", "fold_speed_mps", "fold_quasi_static"};
+    if (q == "limit-cycle") return {"lc_frequency_Hz"};
+    return {};
+}
+
 void appendMessage(std::string& m, const std::string& quantity, const std::string& text) {
     if (text.empty()) return;
     m += (m.empty() ? "" : "; ") + quantity + ": " + text;
@@ -255,6 +286,7 @@ GridPointResult computePoint(const GridSweepSettings& s, int index,
                     runSimulation(*m.model, *m.integrator, 0.0, initialState(sc, layout),
                                   sc.endTime_s, sc.outputStep_s, &rec);
                 if (r.derailed) throw std::runtime_error(r.derailmentMessage);
+                if (r.solverFailed) throw SolverError(r.solverMessage);
                 const double tEnd = rec.t.back();
                 const double t1 = std::max(rec.t.front(), tEnd - sc.analysis.window_s);
                 double lead = 0;
@@ -273,6 +305,13 @@ GridPointResult computePoint(const GridSweepSettings& s, int index,
             }
         } catch (const std::exception& e) {
             appendMessage(p.message, q, e.what());
+            // the quantity's fixed columns, NaN, so that sweep.csv has them whatever failed
+            // (equilibrium and limit-cycle columns are named from the model's layout)
+            for (const char* c : fixedColumns(q)) {
+                bool present = false;
+                for (const auto& col : p.columns) present = present || col.first == c;
+                if (!present) add(c, std::nan(""));
+            }
         }
     }
     p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -396,15 +435,24 @@ std::vector<GridPointResult> runGridSweep(
         throw UsageError("--shard: expected i/n with 1 <= i <= n");
     }
     const std::size_t total = gridSize(s.axes);
-    // Every point's scenario before any is computed: a key that does not exist or a value out of
-    // range fails now, naming the key (the loader's messages), not after hours.
+    // Every point's scenario and models before any is computed: a key that does not exist, a
+    // value out of range, a parameter the model refuses, a missing table or model file fails now,
+    // naming the point and the key (the loaders' messages), not in a row's message after hours.
+    // Models are built once per distinct table, model file and parameter set.
     std::string model;
+    std::set<std::string> built;
     for (std::size_t i = 0; i < total; ++i) {
         const std::vector<std::string> values = valuesAt(s.axes, i);
         try {
             const Scenario sc = loadScenario(s.scenarioPath, pointOverrides(s, values));
-            effectiveParameters(sc);
+            const BogieParameters p = effectiveParameters(sc);
             if (i == 0) model = s.model.empty() ? sc.model : s.model;
+            std::ostringstream key;
+            key.precision(17);
+            key << sc.table << '|' << sc.tableInterpolation << '|' << sc.modelFile << '|'
+                << sc.model << '|' << p.source;
+            for (const auto& [k, v] : p.values) key << '|' << k << '=' << v;
+            if (built.insert(key.str()).second) buildModel(sc, s.model);
         } catch (const InputError& e) {
             std::string at;
             for (std::size_t a = 0; a < s.axes.size(); ++a) {
@@ -412,11 +460,6 @@ std::vector<GridPointResult> runGridSweep(
             }
             throw InputError("--grid point #" + std::to_string(i) + " (" + at + "): " + e.what());
         }
-    }
-    {
-        // the first point's models, built once: a missing model file or table fails now
-        const Scenario sc = loadScenario(s.scenarioPath, pointOverrides(s, valuesAt(s.axes, 0)));
-        buildModel(sc, s.model);
     }
     makeDirs(s.outDir);
     const nlohmann::json grid = gridJson(s, model);
@@ -438,36 +481,49 @@ std::vector<GridPointResult> runGridSweep(
         if (static_cast<int>(i % static_cast<std::size_t>(s.shardCount)) != s.shardIndex - 1)
             continue;
         mine.push_back(static_cast<int>(i));
-        if (!done.count(static_cast<int>(i))) todo.push_back(static_cast<int>(i));
+        const auto it = done.find(static_cast<int>(i));
+        if (it == done.end() || (s.retryFailed && !it->second.message.empty())) {
+            todo.push_back(static_cast<int>(i));
+        }
     }
     std::mutex mutex;
     int finished = static_cast<int>(mine.size() - todo.size());
     const int count = static_cast<int>(mine.size());
     if (report) {
         for (int i : mine) {
-            if (done.count(i)) report(done[i], finished, count, true);
+            if (done.count(i) && std::find(todo.begin(), todo.end(), i) == todo.end()) {
+                report(done[i], finished, count, true);
+            }
         }
     }
     writeCsv(s.outDir, s.axes, done);
     std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;  // the first error outside a point's computation (disk full...)
     auto worker = [&]() {
-        for (;;) {
-            const std::size_t k = next++;
-            if (k >= todo.size()) return;
-            const int i = todo[k];
-            const GridPointResult p = computePoint(s, i, valuesAt(s.axes, i));
-            writeFileAtomically(pointFile(s.outDir, i), toJson(p).dump(2) + "\n");
+        try {
+            for (;;) {
+                const std::size_t k = next++;
+                if (k >= todo.size()) return;
+                const int i = todo[k];
+                const GridPointResult p = computePoint(s, i, valuesAt(s.axes, i));
+                writeFileAtomically(pointFile(s.outDir, i), toJson(p).dump(2) + "\n");
+                std::lock_guard<std::mutex> lock(mutex);
+                done[i] = p;
+                writeCsv(s.outDir, s.axes, done);
+                ++finished;
+                if (report) report(p, finished, count, false);
+            }
+        } catch (...) {
             std::lock_guard<std::mutex> lock(mutex);
-            done[i] = p;
-            writeCsv(s.outDir, s.axes, done);
-            ++finished;
-            if (report) report(p, finished, count, false);
+            if (!failure) failure = std::current_exception();
+            next = todo.size();  // the other workers stop after their point
         }
     };
     const int jobs = std::max(1, std::min<int>(s.jobs, static_cast<int>(todo.size())));
     std::vector<std::thread> threads;
     for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
     for (auto& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
     std::vector<GridPointResult> out;
     for (int i : mine) out.push_back(done[i]);
     return out;
@@ -493,6 +549,24 @@ std::vector<GridPointResult> mergeGridSweep(const std::vector<std::string>& dirs
         for (auto& [i, p] : readPoints(d)) all[i] = p;
     }
     const GridSweepSettings s = gridFromJson(grid);
+    const std::size_t total = gridSize(s.axes);
+    std::string missing;
+    int nMissing = 0;
+    for (std::size_t i = 0; i < total; ++i) {
+        if (all.count(static_cast<int>(i))) continue;
+        if (++nMissing <= 10) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    }
+    if (nMissing > 0) {
+        throw InputError("bogie sweep merge: " + std::to_string(nMissing) + " of the grid's " +
+                         std::to_string(total) + " points are in none of the folders (#" + missing +
+                         (nMissing > 10 ? ", ..." : "") +
+                         "): give every shard's folder, after every shard has finished");
+    }
+    if (fs::exists(outDir + "/sweep.json") &&
+        readJsonFile(outDir + "/sweep.json", "sweep description") != grid) {
+        throw InputError(outDir + "/sweep.json", 0,
+                         "the merge's --out folder holds another sweep; choose another folder");
+    }
     makeDirs(outDir);
     writeFileAtomically(outDir + "/sweep.json", grid.dump(2) + "\n");
     for (const auto& [i, p] : all) {
@@ -576,6 +650,33 @@ std::vector<std::string> plotGridSweep(const std::string& dir) {
             const std::string png = dir + "/sweep.png";
             linePlot(png, "Critical speeds against " + s.axes[a].key, keyLabel(s.axes[a].key),
                      "speed [m/s]", series);
+            written.push_back(png);
+        }
+        // the limit cycle's amplitudes and the equilibrium's displacements (columns NAME_m) [mm]
+        const struct {
+            const char* prefix;
+            const char* suffix;
+            const char* file;
+            const char* title;
+        } groups[] = {{"lc_", "_amplitude_m", "sweep_limit_cycle.png",
+                       "Limit-cycle amplitude (half peak-to-peak) against "},
+                      {"eq_", "_m", "sweep_equilibrium.png", "Equilibrium displacements against "}};
+        for (const auto& g : groups) {
+            if (s.axes.size() != 1) break;
+            std::vector<PlotSeries> mm;
+            for (std::size_t c = 0; c < cols.size(); ++c) {
+                const std::string& n = cols[c];
+                const std::string suffix = g.suffix;
+                if (n.rfind(g.prefix, 0) == 0 && n.size() > suffix.size() &&
+                    n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+                    mm.push_back({csv, std::to_string(x) + ":($" + std::to_string(c + 1) + "*1000)",
+                                  n.substr(0, n.size() - 2) + " [mm]", "linespoints"});
+                }
+            }
+            if (mm.empty()) continue;
+            const std::string png = dir + "/" + g.file;
+            linePlot(png, g.title + s.axes[a].key, keyLabel(s.axes[a].key), "displacement [mm]",
+                     mm);
             written.push_back(png);
         }
     }

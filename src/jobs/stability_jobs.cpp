@@ -274,6 +274,16 @@ void writeStateCsv(const std::string& path, const StateLayout& layout, const Sta
 LinearCriticalReport linearCriticalSpeed(ModelSetup& m, const Scenario& s,
                                          const std::vector<double>& speeds,
                                          const ProgressCallback& progress) {
+    if (speeds.empty()) throw InputError("linear critical speed: no speeds to scan");
+    for (std::size_t i = 0; i < speeds.size(); ++i) {
+        if (!(std::isfinite(speeds[i]) && speeds[i] > 0) ||
+            (i > 0 && !(speeds[i] > speeds[i - 1]))) {
+            throw InputError(
+                "linear critical speed: the speeds must be positive, finite and "
+                "increasing (speed " +
+                std::to_string(i) + " is " + std::to_string(speeds[i]) + " m/s)");
+        }
+    }
     LinearCriticalReport rep;
     Scenario first = s;
     first.speed_mps = speeds.front();

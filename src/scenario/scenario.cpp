@@ -27,8 +27,11 @@ struct Ctx {
     [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
                            const std::string& msg) const {
         if (overridden.count(key)) {
+            // `--set parameters.KEY=...` is stored as parameter_overrides.KEY: name it as typed
+            const std::string typed =
+                key.rfind("parameter_overrides.", 0) == 0 ? "parameters." + key.substr(20) : key;
             throw InputError(path, 0,
-                             "key '" + key + "': " + msg + " (from --set " + key + "=...)");
+                             "key '" + typed + "': " + msg + " (from --set " + typed + "=...)");
         }
         const int l = line(n);
         throw InputError(path, l, "key '" + key + "': " + msg + (l == 0 ? " (from --set)" : ""));
@@ -78,6 +81,11 @@ std::string applyOverride(YAML::Node& root, const std::string& assignment) {
     std::string part;
     while (std::getline(ss, part, '.')) parts.push_back(part);
     // `parameters` names the set (a scalar); `parameters.KEY` overrides one of its values.
+    if (parts.size() > 2 && parts[0] == "parameters") {
+        throw InputError("--set '" + assignment +
+                         "': parameters.KEY=VALUE sets one value of the parameter set; KEY has "
+                         "no dots (e.g. parameters.k1_N_per_m=3646000)");
+    }
     if (parts.size() == 2 && parts[0] == "parameters") parts[0] = "parameter_overrides";
     std::string stored;
     for (const auto& q : parts) stored += (stored.empty() ? "" : ".") + q;

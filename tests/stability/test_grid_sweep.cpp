@@ -12,7 +12,9 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "bogie/common/errors.h"
@@ -84,9 +86,11 @@ TEST(ParameterOverrides, RunJsonRecordsTheEffectiveSet) {
                          out),
               0)
         << out;
-    const std::string run = bogie::test::readFile(d.file("r/run.json"));
-    EXPECT_THAT(run, HasSubstr("\"D6_N_m_s_per_rad\": 250000.0"));
-    EXPECT_THAT(run, ::testing::Not(HasSubstr("\"D6_N_m_s_per_rad\": 500000.0")));
+    const auto run = nlohmann::json::parse(bogie::test::readFile(d.file("r/run.json")));
+    const auto& set = run.at("parameter_set");
+    EXPECT_EQ(set.at("values").at("D6_N_m_s_per_rad").get<double>(), 250000.0);
+    EXPECT_EQ(set.at("overrides").at("D6_N_m_s_per_rad").get<double>(), 250000.0);
+    EXPECT_EQ(set.at("values").at("k1_N_per_m").get<double>(), 1823000.0);  // the file's
 }
 
 TEST(GridSweep, AxesParse) {
@@ -165,10 +169,33 @@ TEST(GridSweep, ShardsMergeToTheUnshardedSweep) {
     EXPECT_EQ(t.number(1, "parameters.k1_N_per_m"), 1e6);  // the last key varies fastest
     EXPECT_EQ(t.number(1, "parameters.D6_N_m_s_per_rad"), 4e5);
     EXPECT_EQ(t.number(3, "parameters.k1_N_per_m"), 2e6);
-    // the report's bogie (k1 1.823e6, D6 5e5) lies between the k1 = 1e6 and 2e6 rows at D6 5e5
+    // every point found its crossing inside the scan (60..200 m/s); k1 = 2e6, D6 = 5e5 is near
+    // the report's bogie (k1 1.823e6): 116.93 m/s against 117.28 (eigen, bisected to 0.01)
     for (std::size_t r = 0; r < t.size(); ++r) {
         EXPECT_GT(t.number(r, "linear_critical_speed_mps"), 60) << r;
     }
+    EXPECT_NEAR(t.number(5, "linear_critical_speed_mps"), 116.93, 0.01);
+    // the merge drew the stability map from the grid file: each row x = D6, y = k1, z = the
+    // point's linear critical speed, as in sweep.csv
+    std::vector<std::string> grid;
+    for (const auto& l : readLines(d.file("merged/stability_map.dat"))) {
+        if (!l.empty() && l[0] != '#') grid.push_back(l);
+    }
+    ASSERT_EQ(grid.size(), 9u);
+    for (std::size_t r = 0; r < t.size(); ++r) {
+        std::istringstream in(grid[r]);
+        double x = 0, y = 0, z = 0;
+        in >> x >> y >> z;
+        EXPECT_EQ(x, t.number(r, "parameters.D6_N_m_s_per_rad")) << r;
+        EXPECT_EQ(y, t.number(r, "parameters.k1_N_per_m")) << r;
+        EXPECT_EQ(z, t.number(r, "linear_critical_speed_mps")) << r;
+    }
+    // a merge that misses a shard is refused, naming the missing points
+    EXPECT_EQ(runCommand(kExe + " sweep merge " + d.file("s1") + " " + d.file("s2") + " " +
+                             d.file("s3") + " --out " + d.file("partial"),
+                         out),
+              1);
+    EXPECT_THAT(out, HasSubstr("2 of the grid's 9 points are in none of the folders (#3, 7)"));
     // a finished folder: nothing recomputed
     ASSERT_EQ(runCommand(sweep + d.file("all") + " --jobs 2", out), 0) << out;
     EXPECT_EQ(static_cast<int>(std::count(out.begin(), out.end(), '\n')), 9 + 1) << out;
@@ -261,4 +288,30 @@ TEST(GridSweep, EquilibriumAgainstRadius) {
     EXPECT_EQ(t.number(0, "eq_stable"), 1);
     EXPECT_LT(t.number(0, "eq_residual"), 1e-8);
     EXPECT_LT(t.number(1, "eq_q1_m"), t.number(0, "eq_q1_m") - 5e-4);
+}
+
+// A failed point keeps its message on a rerun; --retry-failed recomputes it (and only it). At
+// 145 m/s the report's bogie derails within 20 s (the table's +-17 mm), at 140 m/s it hunts.
+TEST(GridSweep, RetryFailedRecomputesOnlyFailedPoints) {
+    bogie::test::TempDir d;
+    const std::string sweep = kExe + " sweep " + kStraight +
+                              " --model reference --grid speed_mps=140:5:145 --compute limit-cycle"
+                              " --set end_time_s=20 --no-plots --out " +
+                              d.file("f");
+    std::string out;
+    ASSERT_EQ(runCommand(sweep, out), 0) << out;
+    {
+        const bogie::test::CsvTable t(d.file("f/sweep.csv"));
+        ASSERT_EQ(t.size(), 2u);
+        EXPECT_GT(t.number(0, "lc_q1_amplitude_m"), 3e-3);
+        EXPECT_TRUE(std::isnan(t.number(1, "lc_frequency_Hz")));
+        EXPECT_THAT(t.text(1, "message"), HasSubstr("derailment"));
+    }
+    ASSERT_EQ(runCommand(sweep, out), 0) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3) << out;  // 2 resumed + summary
+    ASSERT_EQ(runCommand(sweep + " --retry-failed", out), 0) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3) << out;  // 1 resumed, 1 run, summary
+    EXPECT_THAT(out, HasSubstr("[1/2] #0 speed_mps=140: lc_q1_amplitude_m"));
+    EXPECT_THAT(out, HasSubstr("(already done, resumed)\n[2/2] #1 speed_mps=145"));
+    EXPECT_EQ(out.find("resumed"), out.rfind("resumed")) << out;  // only #0 was resumed
 }

@@ -26,11 +26,11 @@
 ///   peak-to-peak over the last analysis.window_s `lc_NAME_amplitude_m`, and the leading
 ///   wheelset's frequency `lc_frequency_Hz` (NaN when its amplitude is below 0.1 um).
 ///
-/// Files in the output folder: sweep.json (the grid: scenario, overrides, model, axes,
-/// quantities), points/pNNNNNN.json (one per finished point, written atomically; a rerun skips
-/// them: a killed sweep loses at most the points in progress), sweep.csv (index, one column per
-/// key, the quantities' columns, message, wall_time_s; rewritten atomically after every point).
-/// A folder holding another grid is refused rather than mixed.
+/// Files in the output folder: sweep.json (the grid: scenario and a hash of its file, overrides,
+/// model, axes, quantities), points/pNNNNNN.json (one per finished point, written atomically; a
+/// rerun skips them: a killed sweep loses at most the points in progress), sweep.csv (index, one
+/// column per key, the quantities' columns, message, wall_time_s; rewritten atomically after every
+/// point). A folder holding another grid is refused rather than mixed.
 
 #include <functional>
 #include <string>
@@ -68,6 +68,9 @@ struct GridSweepSettings {
     std::vector<GridAxis> axes;
     std::vector<std::string> quantities;
     int jobs = 1;
+    /// Recompute the points of the folder whose row has a message (a failure), as well as the
+    /// missing ones; without it a rerun keeps every finished point.
+    bool retryFailed = false;
     int shardIndex = 1;  ///< 1-based
     int shardCount = 1;
     std::string outDir;
@@ -98,7 +101,8 @@ std::vector<GridPointResult> runGridSweep(
         nullptr);
 
 /// Joins the points of several folders of the same grid (the shards of a sweep) into outDir
-/// (sweep.json, points/, sweep.csv). @throws InputError when the folders hold different grids.
+/// (sweep.json, points/, sweep.csv). @throws InputError when the folders hold different grids,
+/// when a point of the grid is in none of them, or when outDir holds another grid.
 std::vector<GridPointResult> mergeGridSweep(const std::vector<std::string>& dirs,
                                             const std::string& outDir);
 
