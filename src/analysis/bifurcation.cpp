@@ -86,9 +86,28 @@ StartCycle findStartCycle(BogieModel& model, TimeIntegrator& integrator, const O
     OperatingProgram p;
     p.start = op;
     model.setProgram(p);
+    // Settle in chunks of settle_s until the oscillation's amplitude over the last second is
+    // within 1 % of the second before (a start on a still-growing or decaying transient is far
+    // from the cycle, and Newton does not converge from it: measured at R = 2000 m, 55 m/s,
+    // where 10 s end at 1.35 mm, still growing), at most kMaxChunks chunks.
+    constexpr int kMaxChunks = 6;
     TrajectoryRecorder rec;
     const double dt = 1e-3;
-    const SimulationResult r = runSimulation(model, integrator, 0.0, y, settle_s, dt, &rec);
+    SimulationResult r;
+    Eigen::VectorXd start = y;
+    double t = 0;
+    for (int chunk = 0; chunk < kMaxChunks; ++chunk) {
+        rec = TrajectoryRecorder();
+        r = runSimulation(model, integrator, t, start, t + settle_s, dt, &rec);
+        if (r.derailed || r.solverFailed || settle_s < 2.5) break;
+        const double te = r.tEnd_s;
+        const double a1 = halfRange(rec.t, rec.series(sectionIndex), te - 1.0, te);
+        const double a0 = halfRange(rec.t, rec.series(sectionIndex), te - 2.0, te - 1.0);
+        c.settled_s = te;
+        if (!(a1 > threshold_m) || std::abs(a1 - a0) <= 0.01 * a1) break;
+        start = r.finalState;
+        t = te;
+    }
     char b[256];
     if (r.derailed) {
         std::snprintf(b, sizeof b, "the start run at %.2f m/s derailed at %.2f s: ", op.speed_mps,
@@ -101,7 +120,7 @@ StartCycle findStartCycle(BogieModel& model, TimeIntegrator& integrator, const O
         return c;
     }
     const int pos = sectionIndex;
-    const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
+    const double t1 = r.tEnd_s, t0 = std::max(rec.t.front(), t1 - 1.0);
     c.amplitude_m = halfRange(rec.t, rec.series(pos), t0, t1);
     // Upward crossings of the section.
     std::vector<double> times;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <thread>
 
@@ -266,6 +267,10 @@ Corrected correct(const std::vector<ShootingProblem*>& workers, const Vec& zPred
     bool refreshed = false;
     double prevStep = std::numeric_limits<double>::infinity();
     double residual = std::numeric_limits<double>::infinity();
+    double prevResidual = std::numeric_limits<double>::infinity();
+    double radius = s.maxNewtonStep;
+    double fraction = 1;  // of the last Newton step taken
+    bool clipped = false;
     try {
         for (int it = 1; it <= s.maxNewtonIterations + (refreshed ? 4 : 0); ++it) {
             if (!(z[m] > 0)) throw SolverError("the period became " + fmt("%.3g", z[m]) + " s");
@@ -291,13 +296,38 @@ Corrected correct(const std::vector<ShootingProblem*>& workers, const Vec& zPred
                 const double d = wz.dot(dzPrev);
                 if (d > 0) A += ((G - Gprev) - A * dzPrev) * wz.transpose() / d;
             }
+            // A trust region of radius maxNewtonStep (scaled), widened (up to 16 times) while
+            // clipped steps keep reducing the residual, as from a start far from the orbit, and
+            // narrowed back when the residual grows.
+            // (A clipped step of a fraction f of the Newton step predicts a residual reduction
+            // of f times the residual; the radius doubles when at least half of it is achieved.)
+            if (clipped && prevResidual - residual >= 0.5 * fraction * prevResidual) {
+                radius = std::min(2 * radius, 16 * s.maxNewtonStep);
+            } else if (residual > prevResidual) {
+                radius = std::max(0.5 * radius, s.maxNewtonStep);
+            }
+            prevResidual = residual;
             Vec dz = -Eigen::PartialPivLU<Mat>(A).solve(G);
-            {  // a trust region: at most maxNewtonStep (scaled) per iteration
+            {
                 const double full = scaledNorm(dz, z, s, mon);
-                if (full > s.maxNewtonStep) dz *= s.maxNewtonStep / full;
+                clipped = full > radius;
+                fraction = clipped ? radius / full : 1.0;
+                if (clipped) dz *= radius / full;
             }
             z += dz;
             const double step = scaledNorm(dz, z, s, mon);
+            if (std::getenv("BOGIE_DEBUG_NEWTON")) {
+                int worst = 0;
+                double wv = 0;
+                for (int j = 0; j < m; ++j) {
+                    const int st = mon[static_cast<std::size_t>(j)];
+                    const double r = isNeutral(s, st) ? 0 : std::abs(G[j]) / s.scale[st];
+                    if (r > wv) wv = r, worst = st;
+                }
+                std::fprintf(stderr,
+                             "newton %d: p %.4f T %.5f residual %.3e (state %d) step %.3e\n", it,
+                             z[m + 1], z[m], residual, worst, step);
+            }
             if (!std::isfinite(step)) break;
             // Converged: the step below newtonTolerance, or (a piecewise smooth flow, whose
             // residual stalls at the solver's error) the residual below residualTolerance.

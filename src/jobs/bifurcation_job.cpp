@@ -189,7 +189,8 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                           " (start from a speed where the vehicle hunts: --from-speed, or from a "
                           "state on the cycle: initial.from)");
     }
-    say("cycle found: period " + fmt("%.4f", sc.period_s) + " s, " + layout.name(lat) + " +-" +
+    say("cycle found after " + fmt("%.1f", sc.settled_s) + " s: period " +
+        fmt("%.4f", sc.period_s) + " s, " + layout.name(lat) + " +-" +
         fmt("%.3f", sc.amplitude_m * 1e3) + " mm");
 
     // ---- workers: models of their own (one per thread) for the shooting flows. Their SUNDIALS

@@ -57,10 +57,13 @@ struct StartCycle {
     Eigen::VectorXd y0;      ///< at the last section crossing of the run (upwards)
     double amplitude_m = 0;  ///< half peak-to-peak of the section's coordinate over the last second
     int crossings = 0;       ///< section crossings in the last second
+    double settled_s = 0;    ///< simulated time of the settling run (a multiple of settle_s)
     std::string message;     ///< why not found
 };
 
-/// Simulates settle_s at the constant operating point `op` from y and reads the last period
+/// Simulates settle_s (repeated, up to 6 times, while the amplitude over the last second differs
+/// from the second before by more than 1 %) at the constant operating point `op` from y and reads
+/// the last period
 /// from the upward crossings of y[sectionIndex] = sectionValue (a position state); found when
 /// that coordinate swings more than threshold_m over the last second and at least two crossings
 /// lie in it. The integrator is the model's.

@@ -124,6 +124,9 @@ struct ContinuationSettings {
     int maxNewtonIterations = 8;
     /// Largest Newton step (scaled, inf-norm): a vehicle's flow is only piecewise smooth (flange
     /// contact, the table's slope jumps), and a full step from a few % off can jump past the cycle.
+    /// The radius widens (up to 16 times) while clipped steps achieve at least half the residual
+    /// reduction they predict, and narrows back when the residual grows. The environment variable
+    /// BOGIE_DEBUG_NEWTON prints every iteration on stderr.
     double maxNewtonStep = 0.05;
     double fdRelative = 1e-4;
     double foldConfirm = 0.2;  ///< [p units] how far back from its extreme the branch must come
