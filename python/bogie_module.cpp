@@ -24,7 +24,7 @@
 #include "bogie/jobs/stability_jobs.h"
 #include "bogie/rsgeo/rsgeo_table.h"
 #include "bogie/scenario/scenario.h"
-#include "bogie/version.h"
+#include "bogie/version.h"  // BOGIE_VERSION
 
 namespace py = pybind11;
 using namespace bogie;
@@ -178,32 +178,15 @@ py::dict simulate(const ScenarioRef& r) {
         out.contactColumns = contactColumns(layout);
         out.states = std::move(rec.states);
         out.contacts = std::move(rec.contactData);
-        const OperatingPoint op0 = s.program().at(0);
-        nlohmann::json solver = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
-        if (modelKind(m.kind).hasAbsoluteTolerance) solver["atol"] = m.solver.atol;
-        out.run = {{"bogie_version", BOGIE_VERSION},
-                   {"scenario", {{"file", s.source}, {"name", s.name}}},
-                   {"model", m.model->name()},
-                   {"parameter_set",
-                    {{"name", m.parameters.name},
-                     {"file", m.parameters.source},
-                     {"overrides", s.parameterOverrides},
-                     {"values", m.parameters.values}}},
-                   {"table", m.tablePath},
-                   {"solver", solver},
-                   {"speed_mps", op0.speed_mps},
-                   {"radius_m", s.radius_m ? nlohmann::json(*s.radius_m) : nlohmann::json(nullptr)},
-                   {"superelevation_deg", s.superelevation_deg},
-                   {"output_step_s", s.outputStep_s},
-                   {"overrides", r.overrides},
-                   {"simulated_time_s", out.result.tEnd_s - out.result.tStart_s},
-                   {"outputs", out.result.outputs},
-                   {"wall_time_s", out.result.wallTime_s},
-                   {"steps", out.result.stats.steps},
-                   {"rhs_evaluations", out.result.stats.rhsEvaluations},
-                   {"derailed", out.result.derailed},
-                   {"solver_failed", out.result.solverFailed}};
-        if (!m.modelFile.empty()) out.run["model_file"] = m.modelFile;
+        // run.json's set-up (the command's, with the --set overrides) and the run's statistics
+        out.run = runInfoJson(m, s, r.overrides);
+        out.run["simulated_time_s"] = out.result.tEnd_s - out.result.tStart_s;
+        out.run["outputs"] = out.result.outputs;
+        out.run["wall_time_s"] = out.result.wallTime_s;
+        out.run["steps"] = out.result.stats.steps;
+        out.run["rhs_evaluations"] = out.result.stats.rhsEvaluations;
+        out.run["derailed"] = out.result.derailed;
+        out.run["solver_failed"] = out.result.solverFailed;
         return out;
     });
     py::dict d;

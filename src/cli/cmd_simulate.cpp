@@ -9,7 +9,6 @@
 #include "bogie/common/errors.h"
 #include "bogie/io/result_writer.h"
 #include "bogie/jobs/model_registry.h"
-#include "bogie/version.h"
 #include "commands.h"
 #include "progress.h"
 
@@ -83,20 +82,6 @@ class SummaryRecorder : public SimulationObserver {
     TrajectoryRecorder m_rec;
 };
 
-// The settings the integrator ran with (the multibody model's Simbody integrators control the
-// error with one relative accuracy and have no absolute tolerance).
-nlohmann::json solverJson(const ModelSetup& m) {
-    nlohmann::json j = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
-    if (modelKind(m.kind).hasAbsoluteTolerance) {
-        j["atol"] = m.solver.atol;
-        j["rate_scale_per_s"] = m.solver.rateScale_per_s;  // atol of rates: atol x this
-    } else {
-        j["accuracy"] = "relative, Simbody Integrator::setAccuracy (no absolute tolerance)";
-    }
-    if (m.solver.maxStep_s > 0) j["max_step_s"] = m.solver.maxStep_s;
-    return j;
-}
-
 int runSimulate(const SimulateOptions& o) {
     const Scenario s = loadScenario(o.scenario, o.sets);
     ModelSetup m = buildModel(s, o.model);
@@ -110,24 +95,7 @@ int runSimulate(const SimulateOptions& o) {
         runSimulation(*m.model, *m.integrator, 0.0, y0, s.endTime_s, s.outputStep_s, &tee,
                       [&bar](double f, double t) { bar.update(f, t); });
     bar.done();
-    const OperatingPoint op0 = s.program().at(0);
-    nlohmann::json info = {
-        {"bogie_version", BOGIE_VERSION},
-        {"scenario", {{"file", s.source}, {"name", s.name}}},
-        {"model", m.model->name()},
-        {"parameter_set",
-         {{"name", m.parameters.name},
-          {"file", m.parameters.source},
-          {"overrides", s.parameterOverrides},
-          {"values", m.parameters.values}}},  // the effective set, overrides applied
-        {"table", m.tablePath},
-        {"solver", solverJson(m)},
-        {"speed_mps", op0.speed_mps},
-        {"radius_m", s.radius_m ? nlohmann::json(*s.radius_m) : nlohmann::json(nullptr)},
-        {"superelevation_deg", s.superelevation_deg},
-        {"output_step_s", s.outputStep_s},
-        {"overrides", o.sets}};
-    if (!m.modelFile.empty()) info["model_file"] = m.modelFile;
+    const nlohmann::json info = runInfoJson(m, s, o.sets);
     writer.finish(r, info);
     std::cout << "model: " << m.model->name() << ", parameters: " << m.parameters.name
               << ", table: " << s.table << ", solver: " << m.integrator->name() << "\n";

@@ -5,6 +5,7 @@
 #include "bogie/common/paths.h"
 #include "bogie/models/multibody_model.h"
 #include "bogie/models/reference_model.h"
+#include "bogie/version.h"
 
 namespace bogie {
 
@@ -30,6 +31,41 @@ const ModelKind& modelKind(const std::string& name) {
     for (const auto& n : modelNames()) known += (known.empty() ? "" : ", ") + n;
     throw InputError("unknown model '" + name + "' (known: " + known + "; " +
                      didYouMean(name, modelNames()) + ")");
+}
+
+nlohmann::json solverJson(const ModelSetup& m) {
+    nlohmann::json j = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
+    if (modelKind(m.kind).hasAbsoluteTolerance) {
+        j["atol"] = m.solver.atol;
+        j["rate_scale_per_s"] = m.solver.rateScale_per_s;  // atol of rates: atol x this
+    } else {
+        j["accuracy"] = "relative, Simbody Integrator::setAccuracy (no absolute tolerance)";
+    }
+    if (m.solver.maxStep_s > 0) j["max_step_s"] = m.solver.maxStep_s;
+    return j;
+}
+
+nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
+                           const std::vector<std::string>& overrides) {
+    const OperatingPoint op0 = s.program().at(0);
+    nlohmann::json info = {
+        {"bogie_version", BOGIE_VERSION},
+        {"scenario", {{"file", s.source}, {"name", s.name}}},
+        {"model", m.model->name()},
+        {"parameter_set",
+         {{"name", m.parameters.name},
+          {"file", m.parameters.source},
+          {"overrides", s.parameterOverrides},
+          {"values", m.parameters.values}}},  // the effective set, overrides applied
+        {"table", m.tablePath},
+        {"solver", solverJson(m)},
+        {"speed_mps", op0.speed_mps},
+        {"radius_m", s.radius_m ? nlohmann::json(*s.radius_m) : nlohmann::json(nullptr)},
+        {"superelevation_deg", s.superelevation_deg},
+        {"output_step_s", s.outputStep_s},
+        {"overrides", overrides}};
+    if (!m.modelFile.empty()) info["model_file"] = m.modelFile;
+    return info;
 }
 
 ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {

@@ -20,6 +20,7 @@
 #include "bogie/common/errors.h"
 #include "bogie/jobs/grid_sweep.h"
 #include "support/csv_table.h"
+#include "support/kill_sweep.h"
 
 using bogie::test::readLines;
 using bogie::test::runCommand;
@@ -219,30 +220,7 @@ TEST(GridSweep, KilledSweepResumes) {
                               " --model reference --grid speed_mps=125:5:140"
                               " --compute limit-cycle --jobs 1 --no-plots --out ";
     const std::string dir = d.file("killed");
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        ::execl("/bin/sh", "sh", "-c", ("exec " + sweep + dir + " >/dev/null 2>&1").c_str(),
-                nullptr);
-        ::_exit(127);
-    }
-    namespace fs = std::filesystem;
-    auto countPoints = [&] {
-        int n = 0;
-        std::error_code ec;
-        for (const auto& e : fs::directory_iterator(dir + "/points", ec)) {
-            if (e.path().extension() == ".json") ++n;
-        }
-        return n;
-    };
-    const auto t0 = std::chrono::steady_clock::now();
-    while (countPoints() < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    const int before = countPoints();
+    const int before = bogie::test::killAfterFirstPoint(sweep + dir, dir);
     ASSERT_GE(before, 1);
     ASSERT_LT(before, 4) << "the sweep finished before it could be killed";
     std::string out;

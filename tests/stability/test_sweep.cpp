@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "support/csv_table.h"
+#include "support/kill_sweep.h"
 
 using bogie::test::readLines;
 using bogie::test::runCommand;
@@ -68,36 +69,14 @@ TEST(Sweep, KilledSweepResumes) {
     const std::string cmd = kExe + " sweep critical-speeds " + kScenario +
                             " --radii 1000:125:2000 --jobs 1 --no-plots --out " + dir;
     // Start the sweep, wait for its first finished point, kill it with SIGKILL.
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " >/dev/null 2>&1").c_str(), nullptr);
-        ::_exit(127);
-    }
-    namespace fs = std::filesystem;
-    auto countPoints = [&] {
-        int n = 0;
-        std::error_code ec;
-        for (const auto& e : fs::directory_iterator(dir + "/points", ec)) {
-            if (e.path().extension() == ".json") ++n;
-        }
-        return n;
-    };
-    const auto t0 = std::chrono::steady_clock::now();
-    while (countPoints() < 1 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    const int before = countPoints();
+    const int before = bogie::test::killAfterFirstPoint(cmd, dir);
     ASSERT_GE(before, 1);
     if (before == 9) GTEST_SKIP() << "the sweep finished before it could be killed";
     // No temporary files are left visible as points; every point file is complete JSON.
     std::string out;
     ASSERT_EQ(runCommand(cmd, out), 0) << out;
     EXPECT_THAT(out, HasSubstr("(already done, resumed)"));
-    EXPECT_EQ(countPoints(), 9);
+    EXPECT_EQ(bogie::test::countPointFiles(dir), 9);
     EXPECT_EQ(readLines(dir + "/critical_speeds.csv").size(), 10u);
 }
 

@@ -10,6 +10,7 @@
 ///                scenario has one, else `solver`.
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,16 @@ const std::vector<ModelKind>& modelKinds();
 std::vector<std::string> modelNames();
 /// @throws InputError naming the unknown kind and the known ones.
 const ModelKind& modelKind(const std::string& name);
+
+/// The settings the integrator runs with, as run.json records them (the multibody model's
+/// Simbody integrators control the error with one relative accuracy and have no absolute one).
+nlohmann::json solverJson(const ModelSetup& m);
+
+/// What run.json records of a run's set-up: bogie's version, the scenario (file, name, the
+/// --set overrides), the model, the effective parameter set (name, file, overrides, values), the
+/// table, the solver, the t = 0 operating point and the output step.
+nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
+                           const std::vector<std::string>& overrides);
 
 /// @param modelOverride non-empty: use this model instead of the scenario's.
 /// @throws InputError for unknown names or bad files.
