@@ -442,6 +442,13 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
         // steps. Over a step of dsCorner or less it is a corner of the branch (a piecewise smooth
         // flow: the orbit starts to touch a kink of the contact table) and is taken.
         const bool corner = c.ok && cosAngle < 0.7 && dsEff <= s.dsCorner;
+        if (c.ok && s.reject) {
+            const std::string why = s.reject(cur, c.orbit);
+            if (!why.empty()) {
+                c.ok = false;
+                c.message = why;
+            }
+        }
         if (!c.ok || (cosAngle < 0.7 && !corner)) {
             ds = 0.5 * dsEff;
             if (s.log)

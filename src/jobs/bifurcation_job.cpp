@@ -293,13 +293,34 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     std::vector<OrbitFile> orbitFiles;
     const std::vector<std::string> stateCols = stateColumns(layout);
     std::string branchName = "cycle";
+    double lastAmplitude = 0;  // of the last accepted orbit
+    auto largestLateral = [&](const TrajectoryRecorder& rec) {
+        double a = 0;
+        for (const WheelsetInfo& w : layout.wheelsets) a = std::max(a, halfRangeOf(rec, w.lateral));
+        return a;
+    };
+    // A step whose orbit shrinks to less than half the last one's, more than 1 m/s from the Hopf
+    // point, is a jump onto the equilibrium (a solution of the shooting equations for any period,
+    // the section being at its value), not the branch: rejected, so that the step is halved.
+    // Measured at R = 2000 m, 2 deg: from 0.26 mm at 48.96 m/s one step "converged" to 0.006 mm
+    // at 47.66 m/s, 2.4 m/s below the Hopf point, with a stable equilibrium's multipliers.
+    cs.reject = [&](const OrbitPoint&, const OrbitPoint& next) -> std::string {
+        if (!(lastAmplitude > 0)) return {};
+        const double a = largestLateral(recordOrbit(*m.model, *m.integrator, base, next, 200));
+        const bool nearHopf = rep.hopfFound && std::abs(next.p - rep.hopf_mps) < 1.0;
+        if (a < 0.5 * lastAmplitude && !nearHopf) {
+            return "the orbit collapsed from " + fmt("%.3f", lastAmplitude * 1e3) + " to " +
+                   fmt("%.3f", a * 1e3) + " mm in one step, at " + fmt("%.2f", next.p) +
+                   " m/s (onto the equilibrium)";
+        }
+        return {};
+    };
     cs.onPoint = [&](const OrbitPoint& op) -> std::string {
         const TrajectoryRecorder rec = recordOrbit(*m.model, *m.integrator, base, op, 200);
-        double maxLat = 0;
         std::vector<double> amps;
         for (int i : ampCoords) amps.push_back(halfRangeOf(rec, i));
-        for (const WheelsetInfo& w : layout.wheelsets)
-            maxLat = std::max(maxLat, halfRangeOf(rec, w.lateral));
+        const double maxLat = largestLateral(rec);
+        lastAmplitude = maxLat;
         if (orbitIndex == 0) startAmplitude = maxLat;
         char name[32];
         std::snprintf(name, sizeof name, "orbits/orbit_%03d.csv", orbitIndex);

@@ -119,6 +119,49 @@ void checkEquilibriumBranch(const Diagram& d) {
 
 }  // namespace
 
+// The report's hysteresis case, R = 2000 m, 2 deg (report Fig. 5.26-5.30: hunting held at 49 and
+// 50 m/s, gone at 48 m/s; this model's step protocol agrees, README). From the cycle settled at
+// 55 m/s the branch shrinks towards the Hopf point, turns at a fold below it (subcritical) and
+// comes back as the unstable cycle. Measured: Hopf 50.04 m/s (`eigen`), fold 48.69 m/s in 11 s;
+// without the rejection of steps that collapse onto the equilibrium the branch slid onto it at
+// 47.66 m/s and no fold was found. The full model from the fold's state dies at 48.4, 48.6 and
+// 48.8 m/s and hunts at 49.0 m/s (40 s runs): the fold 0.3 m/s on either side of the computed one.
+TEST(Bifurcation, CurveHysteresisCase) {
+    bogie::test::TempDir d;
+    const std::string curve = BOGIE_SOURCE_DIR "/examples/scenarios/fig5-21-sweep.yaml";
+    const Scenario s = loadScenario(curve, {"track.radius_m=2000"});
+    ModelSetup m = buildModel(s, "reference");
+    BifurcationOptions o;
+    o.fromSpeed_mps = 55;
+    o.toSpeed_mps = 40;
+    o.stopAtFold = true;
+    o.plots = false;
+    const BifurcationReport r = bifurcationDiagram(m, s, d.path(), o);
+    ASSERT_TRUE(r.hopfFound);
+    EXPECT_NEAR(r.hopf_mps, 50.04, 0.01);  // eigen's linear critical speed at R = 2000 m
+    ASSERT_TRUE(r.foldFound) << r.stopReason;
+    // the step protocol's bracket: hunting at 49 m/s, none at 48 m/s
+    EXPECT_GT(r.fold_mps, 48.0);
+    EXPECT_LT(r.fold_mps, 49.0);
+    EXPECT_LT(r.fold_mps, r.hopf_mps - 0.5);  // subcritical
+    // the full model from the fold's state: hunting 0.35 m/s above it, dying 0.3 m/s below it
+    auto amplitude = [&](double v) {
+        Scenario sv = loadScenario(curve, {"track.radius_m=2000", "ramps.speed_mps.rate=0",
+                                           "initial.from=" + d.file("fold_state.csv")});
+        ModelSetup mv = buildModel(sv, "reference");
+        OperatingProgram p = sv.program();
+        p.start.speed_mps = v;
+        mv.model->setProgram(p);
+        TrajectoryRecorder rec;
+        const SimulationResult run = runSimulation(
+            *mv.model, *mv.integrator, 0.0, initialState(sv, mv.model->layout()), 40.0, 1e-3, &rec);
+        EXPECT_FALSE(run.derailed || run.solverFailed);
+        return huntingAmplitude(rec, 1.0, {mv.model->layout().find("q1")});
+    };
+    EXPECT_GT(amplitude(r.fold_mps + 0.35), 2e-4);  // the cycle (0.2-0.3 mm) holds or grows
+    EXPECT_LT(amplitude(r.fold_mps - 0.3), 1e-5);   // decays to the equilibrium
+}
+
 // One test for the continuation's checks (ctest runs each test in its own process: the ~100 s
 // continuation is computed once).
 TEST(Bifurcation, StraightTrackShortVariant) {

@@ -134,6 +134,11 @@ struct ContinuationSettings {
     /// Called with every accepted point: a non-empty return
     /// stops the continuation with that reason (e.g. the cycle has shrunk to the equilibrium).
     std::function<std::string(const OrbitPoint&)> onPoint;
+    /// Called with the last accepted point and a converged candidate: a non-empty return
+    /// rejects the candidate (the step is halved, as when Newton fails), e.g. when the orbit
+    /// collapsed onto the equilibrium, which with a section at the equilibrium's value solves the
+    /// shooting equations for any period.
+    std::function<std::string(const OrbitPoint& current, const OrbitPoint& candidate)> reject;
     /// Progress of rejected steps (may be empty).
     std::function<void(const std::string&)> log;
 };
