@@ -168,15 +168,21 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     const double sectionValue = near ? near->equilibrium.y[lat] : 0.0;
     const HuntingDetector detector = huntingDetectorOf(s, layout);
     StateVector y0 = initialState(s, layout);
-    if (y0.isZero()) y0[lat] = 1e-3;
+    if (y0.isZero()) {
+        // no initial state given: the equilibrium at the start speed (in a curve, the bogie
+        // set into the curve at once from zeros can reach the flange and derail: measured at
+        // R = 1000 m, 101.8 m/s) with its leading wheelset kicked outwards by 1 mm
+        if (near && std::abs(near->speed_mps - from) < 1e-9) y0 = near->equilibrium.y;
+        y0[lat] += 1e-3;
+    }
     const double settle = s.endTime_s > 0 ? s.endTime_s : 10.0;
     say("settling on the hunting cycle at " + fmt("%.2f", from) + " m/s for " +
         fmt("%.1f", settle) + " s ...");
     StartCycle sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
                                    detector.threshold_m);
-    if (!sc.found && y0[lat] < 5e-3) {  // below the Hopf point the attractor needs a larger kick
-        say(sc.message + "; again from " + layout.name(lat) + "(0) = 5 mm");
-        y0[lat] = 5e-3;
+    if (!sc.found && y0[lat] - sectionValue < 5e-3) {  // below the Hopf point: a larger kick
+        say(sc.message + "; again with " + layout.name(lat) + " 5 mm off the equilibrium");
+        y0[lat] = sectionValue + 5e-3;
         sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
                             detector.threshold_m);
     }

@@ -209,7 +209,8 @@ std::vector<const char*> fixedColumns(const std::string& q) {
     if (q == "nonlinear-critical-speed")
         return {"nonlinear_critical_speed_mps", "nonlinear_measured", "bifurcation_code"};
     if (q == "fold")
-        return {"hopf_speed_mps", "hopf_frequency_Hz", "fold_speed_mps", "fold_quasi_static"};
+        return {"fold_start_speed_mps", "hopf_speed_mps", "hopf_frequency_Hz", "fold_speed_mps",
+                "fold_quasi_static"};
     if (q == "limit-cycle") return {"lc_frequency_Hz"};
     return {};
 }
@@ -258,7 +259,25 @@ GridPointResult computePoint(const GridSweepSettings& s, int index,
                 o.threads = 1;
                 o.plots = false;
                 o.modelOverride = s.model;
-                o.fromSpeed_mps = sc.analysis.startSpeed_mps.value_or(sc.speed_mps);
+                // the cycle branch starts at analysis.start_speed_mps, else 10 m/s above the
+                // linear critical speed, where the ramp of nonlinear-critical-speed starts too
+                // (measured at R = 1500 m: from 5 m/s above it the branch is a small cycle that
+                // ends at the Hopf point; from 13.5 m/s above it, the fold 33.46 m/s)
+                if (sc.analysis.startSpeed_mps) {
+                    o.fromSpeed_mps = *sc.analysis.startSpeed_mps;
+                } else {
+                    ModelSetup ml = buildModel(sc, s.model);
+                    const LinearCriticalReport lin = linearCriticalSpeed(
+                        ml, sc, parseRange(sc.analysis.speeds, "analysis.speeds_mps"));
+                    if (!lin.result.found) {
+                        throw SolverError(
+                            "no linear critical speed to start the cycle branch "
+                            "above (" +
+                            lin.notFoundMessage + "); give analysis.start_speed_mps");
+                    }
+                    o.fromSpeed_mps = lin.result.speed_mps + 10.0;
+                }
+                add("fold_start_speed_mps", *o.fromSpeed_mps);
                 char dir[32];
                 std::snprintf(dir, sizeof dir, "/points/p%06d_bifurcation", index);
                 const BifurcationReport r = bifurcationDiagram(m, sc, s.outDir + dir, o);

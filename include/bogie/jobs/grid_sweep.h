@@ -16,10 +16,10 @@
 /// - nonlinear-critical-speed: `nonlinear_critical_speed_mps`, `nonlinear_measured` (1: the
 ///   hunting attractor's measured collapse in the speed ramp; 0: supercritical, taken as the
 ///   linear critical speed), `bifurcation_code` (1 subcritical, 2 supercritical, 0 unknown);
-/// - fold: `hopf_speed_mps`, `hopf_frequency_Hz`, `fold_speed_mps` (the fold of the hunting
-///   cycle by continuation, `bogie bifurcation --stop-at-fold`, from the scenario's
-///   analysis.start_speed_mps or speed), `fold_quasi_static` (1: the branch with the undamped
-///   contact modes quasi-static);
+/// - fold: `fold_start_speed_mps`, `hopf_speed_mps`, `hopf_frequency_Hz`, `fold_speed_mps` (the
+///   fold of the hunting cycle by continuation, `bogie bifurcation --stop-at-fold`, from the
+///   scenario's analysis.start_speed_mps, else 10 m/s above the linear critical speed),
+///   `fold_quasi_static` (1: the branch with the undamped contact modes quasi-static);
 /// - equilibrium: at the scenario's speed, every position coordinate `eq_NAME_UNIT`, the hunting
 ///   mode's `eq_hunting_real_part_per_s` and `eq_hunting_frequency_Hz`, `eq_stable` (1/0);
 /// - limit-cycle: a run of end_time_s at the scenario's speed: each wheelset's lateral half
