@@ -485,7 +485,9 @@ std::vector<GridPointResult> runGridSweep(
     const std::string gridPath = s.outDir + "/sweep.json";
     if (fs::exists(gridPath)) {
         const nlohmann::json old = readJsonFile(gridPath, "sweep description");
-        if (old != grid) {
+        nlohmann::json same = grid;  // a folder written before sweep.json had the hash
+        if (!old.contains("scenario_fnv1a")) same.erase("scenario_fnv1a");
+        if (old != same) {
             throw InputError(gridPath, 0,
                              "this folder holds another sweep (" + old.dump() +
                                  "); choose another --out folder, or delete this one to start "
