@@ -112,14 +112,7 @@ class Recorder : public SimulationObserver {
         : m_layout(layout), m_extras(std::move(extras)) {}
     void onOutput(double t, const StateVector& y, const ContactOutput& contacts,
                   const std::vector<std::pair<std::string, double>>& extras) override {
-        states.push_back(t);
-        for (int i : m_layout.outputOrder()) states.push_back(y[i]);
-        for (const auto& name : m_extras) {
-            double v = 0;
-            for (const auto& e : extras)
-                if (e.first == name) v = e.second;
-            states.push_back(v);
-        }
+        appendStateRow(states, t, y, m_layout, m_extras, extras);
         const auto row = contactRow(t, contacts);
         contactData.insert(contactData.end(), row.begin(), row.end());
     }

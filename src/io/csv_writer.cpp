@@ -47,15 +47,14 @@ void CsvWriter::addRow(const std::vector<std::string>& text, const std::vector<d
     addRow(text, values, {});
 }
 
-void CsvWriter::appendText(const std::string& t) {
-    if (t.find_first_of(",\"\n") == std::string::npos) {
-        m_buffer += t;
-        return;
-    }
-    m_buffer += '"';
-    for (char c : t) m_buffer += c == '"' ? std::string("\"\"") : std::string(1, c);
-    m_buffer += '"';
+std::string csvField(const std::string& t) {
+    if (t.find_first_of(",\"\n") == std::string::npos) return t;
+    std::string q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + '"';
 }
+
+void CsvWriter::appendText(const std::string& t) { m_buffer += csvField(t); }
 
 void CsvWriter::addRow(const std::vector<std::string>& text, const std::vector<double>& values,
                        const std::vector<std::string>& trailing) {

@@ -54,6 +54,20 @@ void writeLayoutJson(const std::string& dir, const StateLayout& layout) {
     writeFileAtomically(dir + "/layout.json", layoutJson(layout).dump(2) + "\n");
 }
 
+void appendStateRow(std::vector<double>& row, double t, const StateVector& y,
+                    const StateLayout& layout, const std::vector<std::string>& extraColumns,
+                    const std::vector<std::pair<std::string, double>>& extras) {
+    row.push_back(t);
+    for (int i : layout.outputOrder()) row.push_back(y[i]);
+    for (const auto& name : extraColumns) {
+        double v = 0;
+        for (const auto& e : extras) {
+            if (e.first == name) v = e.second;
+        }
+        row.push_back(v);
+    }
+}
+
 ResultWriter::ResultWriter(const std::string& dir, const StateLayout& layout,
                            const std::vector<std::string>& extraColumns)
     : m_dir(dir), m_layout(layout), m_extraColumns(extraColumns) {
@@ -70,15 +84,7 @@ ResultWriter::ResultWriter(const std::string& dir, const StateLayout& layout,
 void ResultWriter::onOutput(double t, const StateVector& y, const ContactOutput& contacts,
                             const std::vector<std::pair<std::string, double>>& extras) {
     m_row.clear();
-    m_row.push_back(t);
-    for (int i : m_layout.outputOrder()) m_row.push_back(y[i]);
-    for (const auto& name : m_extraColumns) {
-        double v = 0;
-        for (const auto& e : extras) {
-            if (e.first == name) v = e.second;
-        }
-        m_row.push_back(v);
-    }
+    appendStateRow(m_row, t, y, m_layout, m_extraColumns, extras);
     m_states->addRow(m_row);
     m_contact->addRow(contactRow(t, contacts));
     m_lastRow = m_row;

@@ -19,8 +19,10 @@
 #include "bogie/analysis/simulation.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/common/names.h"
 #include "bogie/common/range.h"
+#include "bogie/io/csv_writer.h"  // csvField
 #include "bogie/io/gnuplot.h"
 #include "bogie/jobs/bifurcation_job.h"
 #include "bogie/jobs/model_registry.h"
@@ -32,12 +34,6 @@ namespace bogie {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string numberText(double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.10g", v);
-    return b;
-}
 
 std::string pointFile(const std::string& dir, int index) {
     char b[32];
@@ -159,14 +155,10 @@ std::map<int, GridPointResult> readPoints(const std::string& dir) {
     return points;
 }
 
-std::string csvField(const std::string& text) {
-    if (text.find_first_of(",\"\n") == std::string::npos) return text;
-    std::string q = "\"";
-    for (char c : text) {
-        if (c == '"') q += '"';
-        q += c == '\n' ? ' ' : c;
-    }
-    return q + "\"";
+/// A message as one CSV line (a newline in it would split the row for line-based readers).
+std::string oneLine(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text;
 }
 
 /// sweep.csv: index, keys, the union of the points' columns (in order of first appearance),
@@ -189,14 +181,16 @@ void writeCsv(const std::string& dir, const std::vector<GridAxis>& axes,
         o << i;
         for (std::size_t a = 0; a < axes.size(); ++a) {
             o << ","
-              << (axes[a].numeric ? numberText(std::stod(p.values[a])) : csvField(p.values[a]));
+              << (axes[a].numeric ? formatNumber("%.10g", std::stod(p.values[a]))
+                                  : csvField(p.values[a]));
         }
         std::map<std::string, double> byName(p.columns.begin(), p.columns.end());
         for (const auto& c : cols) {
             const auto it = byName.find(c);
-            o << "," << (it == byName.end() ? std::string("nan") : numberText(it->second));
+            o << ","
+              << (it == byName.end() ? std::string("nan") : formatNumber("%.10g", it->second));
         }
-        o << "," << csvField(p.message) << "," << numberText(p.wall_s) << "\n";
+        o << "," << csvField(oneLine(p.message)) << "," << formatNumber("%.10g", p.wall_s) << "\n";
     }
     writeFileAtomically(dir + "/sweep.csv", o.str());
 }
@@ -727,8 +721,9 @@ std::vector<std::string> plotGridSweep(const std::string& dir) {
                 for (const auto& x : ax.values) {
                     const auto it = z.find({x, y});
                     d << x << " " << y << " "
-                      << (it == z.end() || !std::isfinite(it->second) ? std::string("NaN")
-                                                                      : numberText(it->second))
+                      << (it == z.end() || !std::isfinite(it->second)
+                              ? std::string("NaN")
+                              : formatNumber("%.10g", it->second))
                       << "\n";
                 }
                 d << "\n";

@@ -17,6 +17,10 @@
 
 namespace bogie {
 
+/// One CSV text field: as it is, or in double quotes (quotes doubled) when it holds a comma, a
+/// quote or a newline.
+std::string csvField(const std::string& text);
+
 class CsvWriter {
   public:
     /// Creates (truncates) PATH and writes the header line. @throws InputError if it cannot.

@@ -26,6 +26,11 @@ namespace bogie {
 
 /// Column names of states.csv (without extras): t and the layout's names in output order.
 std::vector<std::string> stateColumns(const StateLayout& layout);
+/// Appends a states.csv row to `row`: t, the layout's states in output order, then the extras
+/// named by extraColumns (0 for one the model did not output).
+void appendStateRow(std::vector<double>& row, double t, const StateVector& y,
+                    const StateLayout& layout, const std::vector<std::string>& extraColumns,
+                    const std::vector<std::pair<std::string, double>>& extras);
 /// Column names of contact.csv: t and WHEEL_QUANTITY per wheel of each wheelset.
 std::vector<std::string> contactColumns(const StateLayout& layout);
 /// Values of a contact.csv row.
