@@ -28,6 +28,17 @@ def run(*args):
     return p.returncode, p.stdout + p.stderr
 
 
+def assert_columns_equal_csv(path, columns, arrays, rtol):
+    """The file's header is `columns` and each of its columns equals arrays[name] to rtol (the
+    file's precision)."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    assert header == columns
+    for i, name in enumerate(header):
+        np.testing.assert_allclose(arrays[name], data[:, i], rtol=rtol, atol=1e-300, err_msg=name)
+
+
 @pytest.fixture(scope="module")
 def straight():
     return bogie.load_scenario(STRAIGHT, model="reference")
@@ -74,26 +85,15 @@ def test_simulation_equals_the_command(straight, tmp_path):
     code, out = run("simulate", STRAIGHT, "--model", "reference", "--set", "end_time_s=2.0", "-q",
                     "--out", str(tmp_path / "cli"))
     assert code == 0, out
-    with open(tmp_path / "cli" / "states.csv") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=float)
-    assert header == r.columns
-    for i, name in enumerate(header):
-        np.testing.assert_allclose(r.states[name], data[:, i], rtol=1e-11, atol=1e-300,
-                                   err_msg=name)
+    assert_columns_equal_csv(tmp_path / "cli" / "states.csv", r.columns, r.states, 1e-11)
     with open(tmp_path / "cli" / "final_state.csv") as f:
         final = list(csv.reader(f))
     assert final[0] == r.columns
     for name, text in zip(final[0], final[1]):
         assert r.states[name][-1] == float(text), name  # 17 digits: the same double
     # the contact quantities equal contact.csv's (10 significant digits, its precision)
-    with open(tmp_path / "cli" / "contact.csv") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=float)
-    assert header == r.contact_columns
-    for i, name in enumerate(header):
-        np.testing.assert_allclose(r.contacts[name], data[:, i], rtol=1e-9, atol=1e-300,
-                                   err_msg=name)
+    assert_columns_equal_csv(tmp_path / "cli" / "contact.csv", r.contact_columns, r.contacts,
+                             1e-9)
 
 
 def test_pandas_when_installed(straight):

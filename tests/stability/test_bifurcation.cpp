@@ -47,12 +47,16 @@ const Diagram& straightFromNear() {
     return diagram;
 }
 
-// Amplitude (half peak-to-peak) of q1 over the last second of a run from the fold's state.
-double amplitudeFromFoldState(const std::string& dir, double speed_mps, double duration_s) {
-    Scenario s = loadScenario(kStraight, {"initial.from=" + dir + "/fold_state.csv",
-                                          "speed_mps=" + std::to_string(speed_mps)});
-    ModelSetup m = buildModel(s);
-    OperatingProgram p;
+// Amplitude (half peak-to-peak) of q1 over the last second of a run of the scenario (with the
+// overrides) at constant speed from the fold's state.
+double amplitudeFromFoldState(const std::string& dir, double speed_mps, double duration_s,
+                              const std::string& scenario = kStraight,
+                              std::vector<std::string> overrides = {}) {
+    overrides.push_back("initial.from=" + dir + "/fold_state.csv");
+    overrides.push_back("ramps.speed_mps.rate=0");
+    Scenario s = loadScenario(scenario, overrides);
+    ModelSetup m = buildModel(s, "reference");
+    OperatingProgram p = s.program();
     p.start.speed_mps = speed_mps;
     m.model->setProgram(p);
     TrajectoryRecorder rec;
@@ -146,17 +150,7 @@ TEST(Bifurcation, CurveHysteresisCase) {
     EXPECT_LT(r.fold_mps, r.hopf_mps - 0.5);  // subcritical
     // the full model from the fold's state: hunting 0.35 m/s above it, dying 0.3 m/s below it
     auto amplitude = [&](double v) {
-        Scenario sv = loadScenario(curve, {"track.radius_m=2000", "ramps.speed_mps.rate=0",
-                                           "initial.from=" + d.file("fold_state.csv")});
-        ModelSetup mv = buildModel(sv, "reference");
-        OperatingProgram p = sv.program();
-        p.start.speed_mps = v;
-        mv.model->setProgram(p);
-        TrajectoryRecorder rec;
-        const SimulationResult run = runSimulation(
-            *mv.model, *mv.integrator, 0.0, initialState(sv, mv.model->layout()), 40.0, 1e-3, &rec);
-        EXPECT_FALSE(run.derailed || run.solverFailed);
-        return huntingAmplitude(rec, 1.0, {mv.model->layout().find("q1")});
+        return amplitudeFromFoldState(d.path(), v, 40.0, curve, {"track.radius_m=2000"});
     };
     EXPECT_GT(amplitude(r.fold_mps + 0.35), 2e-4);  // the cycle (0.2-0.3 mm) holds or grows
     EXPECT_LT(amplitude(r.fold_mps - 0.3), 1e-5);   // decays to the equilibrium
