@@ -126,7 +126,7 @@ void checkEquilibriumBranch(const Diagram& d) {
 // The report's hysteresis case, R = 2000 m, 2 deg (report Fig. 5.26-5.30: hunting held at 49 and
 // 50 m/s, gone at 48 m/s; this model's step protocol agrees, README). From the cycle settled at
 // 55 m/s the branch shrinks towards the Hopf point, turns at a fold below it (subcritical) and
-// comes back as the unstable cycle. Measured: Hopf 50.04 m/s (`eigen`), fold 48.69 m/s in 11 s;
+// comes back as the unstable cycle. Measured: Hopf 50.04 m/s (`eigen`), fold 48.72 m/s in 11 s;
 // without the rejection of steps that collapse onto the equilibrium the branch slid onto it at
 // 47.66 m/s and no fold was found. The full model from the fold's state dies at 48.4, 48.6 and
 // 48.8 m/s and hunts at 49.0 m/s (40 s runs): the fold 0.3 m/s on either side of the computed one.
