@@ -40,3 +40,4 @@ mu: 0.15                     # wheel/rail friction coefficient
 G_Pa: 82677165354.3307       # E/(2(1+nu)) with E = 2.1e11 Pa, nu = 0.27 (the report text, 8.27e10)
 E_Pa: 2.1e11                 # Young's modulus of wheel and rail steel (bogie table make: Hertz)
 nu: 0.27                     # Poisson's ratio (bogie table make: Hertz, Kalker's coefficients)
+c_contact_N_s_per_m: 0        # viscous vertical contact damping per wheel: none in the report

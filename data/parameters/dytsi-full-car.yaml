@@ -63,3 +63,4 @@ mu: 0.15
 G_Pa: 143835616438.35617  # as coded: 2.1e11/(2(1-0.27)); E/(2(1+nu)) would be 8.27e10 Pa
 E_Pa: 2.1e11              # for bogie table make (Hertz); the table used is DYTSI's own
 nu: 0.27
+c_contact_N_s_per_m: 0    # viscous vertical contact damping per wheel: none

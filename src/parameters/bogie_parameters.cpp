@@ -9,6 +9,7 @@
 #include <set>
 
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/common/names.h"
 #include "bogie/common/paths.h"
 
@@ -49,6 +50,9 @@ const ParameterKey kKeys[] = {
     {"G_Pa", &BogieParameters::G_Pa, "shear modulus"},
     {"E_Pa", &BogieParameters::E_Pa, "Young's modulus of wheel and rail (contact tables)"},
     {"nu", &BogieParameters::nu, "Poisson's ratio of wheel and rail (contact tables)"},
+    {"c_contact_N_s_per_m", &BogieParameters::c_contact_N_s_per_m,
+     "viscous vertical damping of each wheel's contact, N s/m; optional, 0 (none) as in the "
+     "report"},
 };
 }  // namespace
 
@@ -88,6 +92,15 @@ void BogieParameters::set(const std::string& key, double v) {
 void BogieParameters::requireReportKeys(const std::string& who) const {
     for (const auto& k : kKeys) {
         if (std::string(k.key) == "E_Pa" || std::string(k.key) == "nu") continue;
+        if (std::string(k.key) == "c_contact_N_s_per_m") {  // optional, zero allowed
+            if (has(k.key) && !(values.at(k.key) >= 0 && std::isfinite(values.at(k.key))))
+                throw InputError(source, lines.count(k.key) ? lines.at(k.key) : 0,
+                                 "parameter 'c_contact_N_s_per_m' must be zero or positive and "
+                                 "finite for " +
+                                     who + ", got " + formatNumber("%g", values.at(k.key)) + " (" +
+                                     k.description + ")");
+            continue;
+        }
         if (!has(k.key)) {
             throw InputError(source, 0,
                              "missing parameter '" + std::string(k.key) + "' (" + k.description +
@@ -176,9 +189,11 @@ BogieParameters loadParametersUnchecked(const std::string& path) {
                 path, line,
                 "parameter '" + key + "' must be finite, got " + kv.second.as<std::string>());
         }
-        // The report's keys are physical magnitudes (stiffness, mass, length): positive.
+        // The report's keys are physical magnitudes (stiffness, mass, length): positive; the
+        // contact damping (not the report's) may be zero.
         for (const auto& k : kKeys) {
-            if (key == k.key && !(v > 0)) {
+            const bool zeroAllowed = key == "c_contact_N_s_per_m";
+            if (key == k.key && !(v > 0) && !(zeroAllowed && v == 0)) {
                 throw InputError(path, line,
                                  "parameter '" + key + "' must be positive and finite, got " +
                                      kv.second.as<std::string>());

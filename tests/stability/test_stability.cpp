@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "bogie/analysis/eigen_analysis.h"
@@ -366,4 +367,51 @@ TEST(Equilibrium, AGrowingNonHuntingModeMakesItUnstable) {
     const auto cols = equilibriumColumns(m.model->layout());
     EXPECT_EQ(cols[cols.size() - 3], "stable");
     EXPECT_EQ(row[row.size() - 3], 0.0);
+}
+
+// Contact damping (`c_contact_N_s_per_m`, not in the report): a viscous vertical force -c v_z at
+// each wheel. For the wheelset vertical contact modes (two wheels) m_w z'' + 2 c z' + k z = 0, so
+// c adds c / (m_w omega) to their damping ratio; for the roll modes (levers a = 0.75 m)
+// I_wx phi'' + 2 c a^2 phi' + ... adds c a^2 / (I_wx omega). Checked on the four modes above
+// 200 Hz at 50 m/s, both models, against the same modes without contact damping (the roll modes
+// have 1e-3 of their own from the creep forces). c is small (3 kN s/m, adding about 0.0017) so
+// that the mode shapes stay those of the undamped model; tolerance 10 %: the modes mix vertical,
+// roll and the frame (through k3), and the contact points' levers aw differ from a by millimetres
+// (measured: within 2 %).
+TEST(ContactDamping, AddsItsDampingRatioToTheContactModes) {
+    const BogieParameters p = loadParameters(BOGIE_TEST_DATA_DIR "/parameters/report.yaml");
+    auto contactModes = [](const std::string& model, double c) {
+        const Scenario s =
+            loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml",
+                         {"parameters.c_contact_N_s_per_m=" + std::to_string(c), "speed_mps=50"});
+        ModelSetup m = buildModel(s, model);
+        OperatingPoint op;
+        op.speed_mps = 50;
+        const EigenPoint e =
+            analyseSpeed(*m.model, op, StateVector::Zero(m.model->layout().size()));
+        std::vector<Mode> fast;
+        for (const Mode& md : e.modes)
+            if (md.frequency_Hz > 200 && md.lambda.imag() > 0) fast.push_back(md);
+        std::sort(fast.begin(), fast.end(),
+                  [](const Mode& a, const Mode& b) { return a.frequency_Hz < b.frequency_Hz; });
+        return std::make_pair(fast, m.model->layout());
+    };
+    const double c = 3e3;  // [N s/m] per wheel
+    for (const std::string model : {"reference", "simbody"}) {
+        SCOPED_TRACE(model);
+        const auto [undamped, layout] = contactModes(model, 0);
+        const auto [damped, layout2] = contactModes(model, c);
+        ASSERT_EQ(undamped.size(), 4u);
+        ASSERT_EQ(damped.size(), 4u);
+        for (std::size_t k = 0; k < 4; ++k) {
+            const Mode& md = damped[k];
+            const double omega = 2 * M_PI * md.frequency_Hz;
+            const std::string& unit = layout[md.dominantState].unit;
+            const bool roll = unit.rfind("rad", 0) == 0;
+            const double predicted =
+                roll ? c * p.a_m * p.a_m / (p.I_wx_kg_m2 * omega) : c / (p.m_w_kg * omega);
+            EXPECT_NEAR(md.dampingRatio - undamped[k].dampingRatio, predicted, 0.1 * predicted)
+                << layout.name(md.dominantState) << " at " << md.frequency_Hz << " Hz";
+        }
+    }
 }

@@ -61,6 +61,13 @@ struct BogieParameters {
     /// mistyped (0.027 for 0.27), which the report's results use: see the sets' files.
     double E_Pa = kNaN;
     double nu = kNaN;
+    /// Viscous damping of each wheel's contact [N s/m]: a vertical force -c v_z at the contact
+    /// point, v_z the wheel's vertical velocity over its rail (track frame), added to the normal
+    /// force's vertical component Nz. Not in the report, whose contact has no damping (0, the
+    /// default when the set lacks the key); its wheelset vertical and roll contact modes (246-266
+    /// Hz) then carry damping ratios of 1e-5 to 5e-4 only (bifurcation_job.h says what that does to
+    /// the hunting cycle).
+    double c_contact_N_s_per_m = 0;
 
     /// Static load carried by one wheelset, m_x = m_c/4 + m_f/2 + m_w [kg] (report ch. 2.3).
     double m_x_kg() const { return 0.25 * m_c_kg + 0.5 * m_f_kg + m_w_kg; }
@@ -68,7 +75,7 @@ struct BogieParameters {
     double axleLoad_N() const { return m_x_kg() * g_m_per_s2; }
 
     /// @throws InputError unless the set has every report key (positive) and no key beyond them,
-    /// E_Pa and nu: what the reference model (`who`) needs.
+    /// E_Pa, nu and c_contact_N_s_per_m (optional, >= 0): what the reference model (`who`) needs.
     void requireReportKeys(const std::string& who) const;
 };
 

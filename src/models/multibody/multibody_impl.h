@@ -27,7 +27,8 @@ TrackKinematics trackKinematics(const OperatingProgram& p, double t);
 struct Shared {
     OperatingProgram program;
     BogieParameters params;
-    double mu = 0, G_Pa = 0;  ///< friction and shear modulus (contact law), from params
+    double mu = 0, G_Pa = 0;        ///< friction and shear modulus (contact law), from params
+    double cContact_N_s_per_m = 0;  ///< contact damping per wheel (params, optional; 0: none)
     std::shared_ptr<const RsgeoTable> table;
     MultibodyModel::Options options;
     double g = 0;

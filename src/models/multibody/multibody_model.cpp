@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/wheel_rail/contact_law.h"
 #include "model_file.h"
 #include "multibody_impl.h"
@@ -355,7 +356,11 @@ class WheelRailForce : public Force::Custom::Implementation {
                                        m_sh->mu);
                 const double N = m_sh->options.contactForces ? nc.N_N : 0.0;
                 const Vec3 Fc = cf.Fx_N * cx + cf.Fy_N * cy;
-                const Vec3 F_T = Fc + N * n;
+                // contact damping (not in the report): vertical, on the wheel's vertical
+                // velocity over its rail
+                const double Fdamp =
+                    m_sh->options.contactForces ? -m_sh->cContact_N_s_per_m * v[2] : 0.0;
+                const Vec3 F_T = Fc + N * n + Vec3(0, 0, Fdamp);
                 c.wheelset.applyForceToBodyPoint(s, stW, X_GT.R() * F_T, bodyForces);
                 WheelContactOutput& o =
                     m_sh->lastContacts[static_cast<std::size_t>(2 * c.index + side)];
@@ -363,7 +368,7 @@ class WheelRailForce : public Force::Custom::Implementation {
                 o.Fy_N = Fc[1];
                 o.Fz_N = Fc[2];
                 o.Ny_N = N * n[1];
-                o.Nz_N = N * n[2];
+                o.Nz_N = N * n[2] + Fdamp;
                 o.N_N = N;
                 o.xi_x = xi_x;
                 o.xi_y = xi_y;
@@ -418,6 +423,17 @@ void Impl::build(const mbfile::ModelFile& f) {
     // the parameter set's keys the model needs beyond its file (named in the error if missing)
     shared.g = shared.params.value("g_m_per_s2");
     shared.mu = shared.params.value("mu");
+    shared.cContact_N_s_per_m =
+        shared.params.has("c_contact_N_s_per_m") ? shared.params.value("c_contact_N_s_per_m") : 0.0;
+    if (!(shared.cContact_N_s_per_m >= 0) || !std::isfinite(shared.cContact_N_s_per_m))
+        throw InputError(shared.params.source,
+                         shared.params.lines.count("c_contact_N_s_per_m")
+                             ? shared.params.lines.at("c_contact_N_s_per_m")
+                             : 0,
+                         "parameter 'c_contact_N_s_per_m' must be zero or positive and finite for "
+                         "the multibody model, got " +
+                             formatNumber("%g", shared.cContact_N_s_per_m) +
+                             " (viscous vertical damping of each wheel's contact, N s/m)");
     shared.G_Pa = shared.params.value("G_Pa");
     system = std::make_unique<MultibodySystem>();
     matter = std::make_unique<SimbodyMatterSubsystem>(*system);

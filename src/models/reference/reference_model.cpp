@@ -53,6 +53,9 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
     const double alpha = (front ? 1.0 : -1.0) * p.b_m * k;  // +-b/R (Appendix C, psi -> psi+alpha)
     const double Omega0 = v / p.r0_m;
     const double a = p.a_m;
+    // contact damping (not in the report): vertical, at the wheel's lever aw (roll phi > 0 lifts
+    // the left wheel), on the wheel's vertical velocity zdot +- aw phidot over its rail
+    const double cz = m_options.contactForces ? p.c_contact_N_s_per_m : 0.0;
 
     for (int side : {LEFT, RIGHT}) {
         // find_rsgeodata: the left wheel reads the table at y, the right wheel at -y.
@@ -109,13 +112,13 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
             o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta + phi);
             o.Fz_N = cf.Fy_N * std::sin(delta + phi);
             o.Ny_N = -N * std::sin(delta + phi);
-            o.Nz_N = N * std::cos(delta + phi);
+            o.Nz_N = N * std::cos(delta + phi) - cz * (zdot + aw * phidot);
         } else {
             o.Fx_N = cf.Fx_N - cf.Fy_N * psi * std::cos(delta);
             o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta - phi);
             o.Fz_N = -cf.Fy_N * std::sin(delta - phi);
             o.Ny_N = N * std::sin(delta - phi);
-            o.Nz_N = N * std::cos(delta - phi);
+            o.Nz_N = N * std::cos(delta - phi) - cz * (zdot - aw * phidot);
         }
         o.N_N = N;
         o.xi_x = xi_x;
