@@ -188,7 +188,6 @@ OrbitPoint finish(const Vec& z, const Vec& yFull, const Linearization& L, const 
     int trivial = 0;
     for (int j = 1; j < m; ++j)
         if (std::abs(mu[j] - 1.0) < std::abs(mu[trivial] - 1.0)) trivial = j;
-    o.trivial = mu[trivial];
     std::vector<std::pair<std::complex<double>, bool>> rest;
     for (int j = 0; j < m; ++j) {
         if (j == trivial) continue;
@@ -393,6 +392,26 @@ OrbitPoint solveOrbit(const std::vector<ShootingProblem*>& workers, double p,
     Corrected c = correct(workers, z, y0, ep, linearize(workers, p, y0, T_s, s), s);
     if (!c.ok) throw SolverError("periodic orbit: " + c.message);
     // Orient the tangent by the wanted direction of p.
+    c.orbit = finish(pack(c.orbit, mon), c.orbit.y0, c.L, direction * ep, s, c.orbit.iterations);
+    return c.orbit;
+}
+
+OrbitPoint solveOrbitAlong(const std::vector<ShootingProblem*>& workers, double p,
+                           const Eigen::VectorXd& yBase, const Eigen::VectorXd& shift, double T_s,
+                           const ContinuationSettings& s, double direction) {
+    const std::vector<int> mon = monitoredIndices(s, static_cast<int>(yBase.size()));
+    const int m = static_cast<int>(mon.size());
+    const Vec y0 = yBase + shift;
+    Vec z(m + 2);
+    z.head(m) = restrict(y0, mon);
+    z[m] = T_s;
+    z[m + 1] = p;
+    Vec along = Vec::Zero(m + 2);
+    along.head(m) = restrict(shift, mon);  // the arclength row holds the extent along the shift
+    Corrected c = correct(workers, z, y0, along, linearize(workers, p, y0, T_s, s), s);
+    if (!c.ok) throw SolverError("periodic orbit along the start direction: " + c.message);
+    Vec ep = Vec::Zero(m + 2);
+    ep[m + 1] = 1.0;
     c.orbit = finish(pack(c.orbit, mon), c.orbit.y0, c.L, direction * ep, s, c.orbit.iterations);
     return c.orbit;
 }

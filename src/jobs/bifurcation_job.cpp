@@ -45,8 +45,11 @@ void plotDiagram(const std::string& dir, const BifurcationReport& rep, double ra
     s += "set xlabel 'speed V [m/s]'\nset ylabel 'largest wheelset lateral amplitude [mm]'\n";
     s += "set key top left\nset grid\n";
     const std::string f = "'" + dir + "/branches.csv' every ::1";
-    auto sel = [stableCol](const char* branch, int stable, const char* y) {
-        return std::string("using 2:((strstrt(strcol(1), '") + branch + "') == 1 && $" +
+    // Rows of the branches whose name starts with `branch` (and has `-from-hopf` in it, or not:
+    // the two cycle branches are drawn apart, so that no line joins them).
+    auto sel = [stableCol](const char* branch, int stable, const char* y, bool fromHopf = false) {
+        return std::string("using 2:((strstrt(strcol(1), '") + branch + "') == 1 && " +
+               "strstrt(strcol(1), '-from-hopf') " + (fromHopf ? "> 0" : "== 0") + " && $" +
                std::to_string(stableCol) + "==" + std::to_string(stable) + ") ? " + y + " : 1/0)";
     };
     std::string plot = "plot " + f + " " + sel("equilibrium", 1, "0") +
@@ -58,7 +61,12 @@ void plotDiagram(const std::string& dir, const BifurcationReport& rep, double ra
                        "stable', \\\n " +
                        f + " " + sel("cycle", 0, "$4*1e3") +
                        " with linespoints pt 6 ps 0.5 lw 2 dt 2 lc rgb 'red' title 'hunting "
-                       "cycle, unstable'";
+                       "cycle, unstable', \\\n " +
+                       f + " " + sel("cycle", 0, "$4*1e3", true) +
+                       " with linespoints pt 4 ps 0.5 lw 2 dt 2 lc rgb 'dark-magenta' title "
+                       "'unstable cycle from the Hopf point', \\\n " +
+                       f + " " + sel("cycle", 1, "$4*1e3", true) +
+                       " with points pt 5 ps 0.5 lc rgb 'dark-magenta' notitle";
     std::string data;
     if (rep.hopfFound) {
         plot += ", \\\n '-' using 1:2 with points pt 5 ps 2 lc rgb 'dark-green' title 'Hopf " +
@@ -206,6 +214,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // default rate scale 100 and 0.007 with 1.
     Scenario shootingScenario = s;
     shootingScenario.solver.rateScale_per_s = 1;
+    // Simbody's integrators control a relative accuracy only: at the multibody default of 1e-6
+    // the start orbit's Newton stalls at 130 m/s (scaled residual 3.5e-2, measured); the workers
+    // integrate at 1e-8 at most.
+    if (shootingScenario.simbodySolver)
+        shootingScenario.simbodySolver->rtol = std::min(shootingScenario.simbodySolver->rtol, 1e-8);
     std::vector<ModelSetup> setups;
     for (int k = 0; k < o.threads; ++k)
         setups.push_back(buildModel(shootingScenario, o.modelOverride));
@@ -216,6 +229,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     for (auto& w : shooting) workers.push_back(w.get());
 
     ContinuationSettings cs;
+    std::string slavedNames;  // the coordinates of modes without damping, for the summary
     cs.sectionIndex = section;
     cs.sectionValue = sectionValue;
     {
@@ -268,6 +282,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         say("coordinates of undamped modes (their multipliers do not decide stability): " +
             (ex.empty() ? std::string("none") : ex));
         rep.json["neutral_coordinates"] = excluded;
+        slavedNames = ex.empty() ? "none" : ex;
     }
     cs.pScale = 10;
     cs.ds = 0.1;
@@ -299,7 +314,8 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     std::vector<OrbitFile> orbitFiles;
     const std::vector<std::string> stateCols = stateColumns(layout);
     std::string branchName = "cycle";
-    double lastAmplitude = 0;  // of the last accepted orbit
+    std::string hopfBranchLine;  // the summary of the unstable branch from the Hopf point
+    double lastAmplitude = 0;    // of the last accepted orbit
     auto largestLateral = [&](const TrajectoryRecorder& rec) {
         double a = 0;
         for (const WheelsetInfo& w : layout.wheelsets) a = std::max(a, halfRangeOf(rec, w.lateral));
@@ -310,9 +326,21 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // the section being at its value), not the branch: rejected, so that the step is halved.
     // Measured at R = 2000 m, 2 deg: from 0.26 mm at 48.96 m/s one step "converged" to 0.006 mm
     // at 47.66 m/s, 2.4 m/s below the Hopf point, with a stable equilibrium's multipliers.
+    // The last orbit recorded by the collapse check, reused by onPoint when it accepts that orbit
+    // (one period's integration per point less).
+    OrbitPoint recordedOrbit;
+    TrajectoryRecorder recorded;
+    auto record = [&](const OrbitPoint& op) -> const TrajectoryRecorder& {
+        if (!(recordedOrbit.p == op.p && recordedOrbit.period_s == op.period_s &&
+              recordedOrbit.y0.size() == op.y0.size() && recordedOrbit.y0 == op.y0)) {
+            recorded = recordOrbit(*m.model, *m.integrator, base, op, 200);
+            recordedOrbit = op;
+        }
+        return recorded;
+    };
     cs.reject = [&](const OrbitPoint&, const OrbitPoint& next) -> std::string {
         if (!(lastAmplitude > 0)) return {};
-        const double a = largestLateral(recordOrbit(*m.model, *m.integrator, base, next, 200));
+        const double a = largestLateral(record(next));
         const bool nearHopf = rep.hopfFound && std::abs(next.p - rep.hopf_mps) < 1.0;
         if (a < 0.5 * lastAmplitude && !nearHopf) {
             return "the orbit collapsed from " + fmt("%.3f", lastAmplitude * 1e3) + " to " +
@@ -322,7 +350,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         return {};
     };
     cs.onPoint = [&](const OrbitPoint& op) -> std::string {
-        const TrajectoryRecorder rec = recordOrbit(*m.model, *m.integrator, base, op, 200);
+        const TrajectoryRecorder rec = record(op);
         std::vector<double> amps;
         for (int i : ampCoords) amps.push_back(halfRangeOf(rec, i));
         const double maxLat = largestLateral(rec);
@@ -479,6 +507,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                 fmt("%.3f", cr.foldScatter) + " m/s; period " + fmt("%.4f", cr.foldOrbit.period_s) +
                 " s (" + fmt("%.3f", rep.foldFrequency_Hz) + " Hz)");
         }
+        if (!hopfBranchLine.empty()) rep.lines.push_back(hopfBranchLine);
         if (rep.hopfFound) {
             rep.lines.push_back("Hopf point: " + fmt("%.2f", rep.hopf_mps) + " m/s (" +
                                 fmt("%.3f", rep.hopfFrequency_Hz) + " Hz)");
@@ -487,11 +516,12 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                                 fmt("%.2f", from) + " m/s");
         }
         if (cr.foldFound) {
-            rep.lines.push_back(
-                "fold of the hunting cycle (nonlinear critical speed): " +
-                fmt("%.2f", rep.fold_mps) + " m/s" +
-                (quasiStatic ? " (undamped contact modes quasi-static, see bifurcation.json)"
-                             : ""));
+            rep.lines.push_back("fold of the hunting cycle (nonlinear critical speed): " +
+                                fmt("%.2f", rep.fold_mps) + " m/s" +
+                                (quasiStatic ? " (" + slavedNames +
+                                                   " quasi-static: modes without damping of "
+                                                   "their own, see bifurcation.json)"
+                                             : ""));
         } else {
             rep.lines.push_back(
                 "fold of the hunting cycle (nonlinear critical speed): not found (" +
@@ -512,6 +542,78 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         rep.stopReason = what + " at " + fmt("%.2f", v) + " m/s";
         writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
         return SolverError("bifurcation: " + rep.stopReason);
+    };
+    // The unstable branch from the Hopf point (subcritical case, a full run: not with
+    // --stop-at-fold): the small cycle along the critical eigenvector (0.5 mm of the leading
+    // wheelset's lateral, at the phase where it crosses the section outwards), continued down in
+    // speed towards the fold, as far as it converges. From the fold itself the branch does not
+    // turn onto it: in flange contact the fold is a corner (measured on the report's bogie: the
+    // steps past 53.6 m/s zig-zag between stable and unstable points there).
+    auto unstableFromHopf = [&](const ContinuationSettings& settings, const std::string& name,
+                                bool slaved, const OrbitPoint& foldOrbit) {
+        if (o.stopAtFold || !rep.hopfFound || !rep.foldFound || rep.fold_mps > rep.hopf_mps - 1.0)
+            return;
+        if (slaved)
+            for (auto& w : shooting) w->setSlaved(neutralPositions);
+        OperatingPoint op = base;
+        op.speed_mps = rep.hopf_mps;
+        const EigenPoint* guess = nullptr;
+        for (const EigenPoint& e : lin.result.scan)
+            if (!guess ||
+                std::abs(e.speed_mps - rep.hopf_mps) < std::abs(guess->speed_mps - rep.hopf_mps))
+                guess = &e;
+        const EigenPoint h = analyseSpeed(*m.model, op, guess->equilibrium.y);
+        const std::optional<Mode> mode = leastDampedHunting(h.modes);
+        nlohmann::json j = {{"branch", name}};
+        std::string line = "unstable branch from the Hopf point: ";
+        if (!mode || !h.equilibrium.converged || std::abs(mode->shape[lat]) == 0.0) {
+            line += "not started (no hunting mode at the Hopf point)";
+        } else {
+            const std::complex<double> v = mode->shape[lat];
+            const double theta = -0.5 * M_PI - std::arg(v);
+            // [m] of the leading wheelset's lateral: a fifth of the fold's (the unstable cycle
+            // grows from zero at the Hopf point to the fold's amplitude; measured at R = 2000 m,
+            // a start of 0.5 mm, twice the fold's, converged onto the stable branch instead)
+            const double amplitude = std::max(
+                2e-5,
+                0.2 * halfRangeOf(recordOrbit(*m.model, *m.integrator, base, foldOrbit, 200), lat));
+            Eigen::VectorXd shift(layout.size());
+            for (int k = 0; k < layout.size(); ++k)
+                shift[k] =
+                    amplitude / std::abs(v) * (mode->shape[k] * std::polar(1.0, theta)).real();
+            shift[lat] = 0;
+            const double T = 2 * M_PI / std::abs(mode->lambda.imag());
+            for (auto& w : shooting) w->setSlaved(slaved ? neutralPositions : std::vector<int>{});
+            branchName = name;
+            lastAmplitude = 0;
+            say("the unstable cycle from the Hopf point " + fmt("%.2f", rep.hopf_mps) + " m/s ...");
+            ContinuationSettings su = settings;
+            su.stopAtFold = true;
+            su.sectionValue = h.equilibrium.y[lat];
+            try {
+                const OrbitPoint first =
+                    solveOrbitAlong(workers, rep.hopf_mps, h.equilibrium.y, shift, T, su, -1.0);
+                const ContinuationResult rh = continueOrbit(workers, first, su);
+                const OrbitPoint* low = &rh.points.front();
+                for (const OrbitPoint& q : rh.points)
+                    if (q.p < low->p) low = &q;
+                line += std::to_string(rh.points.size()) + " orbits from " +
+                        fmt("%.2f", rh.points.front().p) + " down to " + fmt("%.2f", low->p) +
+                        " m/s; it ends because " + rh.stopReason;
+                j["points"] = rh.points.size();
+                j["lowest_speed_mps"] = low->p;
+                j["stop_reason"] = rh.stopReason;
+                j["fold_found"] = rh.foldFound;
+                if (rh.foldFound) j["fold_speed_mps"] = rh.foldP;
+            } catch (const SolverError& e) {
+                line += std::string("its first orbit did not converge: ") + e.what();
+                j["stop_reason"] = e.what();
+            }
+            for (auto& w : shooting) w->setSlaved({});
+        }
+        rep.json["unstable_from_hopf"] = j;
+        hopfBranchLine = line;
+        say(line);
     };
     if (phaseA) {
         ContinuationSettings ca = cs;
@@ -551,6 +653,9 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                                 std::to_string(ra.points.size()) +
                                 " orbits; an approximation used to reach the fold region)");
         if (!o.exact) {
+            rep.foldFound = ra.foldFound;  // unstableFromHopf needs it before finishReport
+            rep.fold_mps = ra.foldP;
+            unstableFromHopf(ca, "cycle-quasi-static-from-hopf", true, ra.foldOrbit);
             finishReport(ra, "cycle-quasi-static");
             return rep;
         }
@@ -574,6 +679,9 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     say((phaseA ? "phase B: the full model from " : "continuation from ") +
         fmt("%.2f", startSpeed) + " m/s (" + std::to_string(o.threads) + " threads) ...");
     const ContinuationResult cr = continueOrbit(workers, start, cs);
+    rep.foldFound = cr.foldFound;  // unstableFromHopf needs it before finishReport
+    rep.fold_mps = cr.foldP;
+    unstableFromHopf(cs, "cycle-from-hopf", false, cr.foldOrbit);
     finishReport(cr, "cycle");
     return rep;
 }

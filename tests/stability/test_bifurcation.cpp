@@ -1,9 +1,10 @@
 // The bifurcation diagram of the report's bogie on straight track (bifurcation_job.h): the fold of
-// the hunting cycle found by continuation against a very slow speed ramp, the fold's state
-// against simulation on both sides of it, the Hopf point against `eigen`, and a start without a
-// cycle. Short variant: the continuation starts at 55 m/s, 1.5 m/s above the fold, from a state on
-// the attractor at 60 m/s; the full
-// diagram from 130 m/s is the README's example (and the benchmark bench_bifurcation).
+// the hunting cycle found by continuation against a very slow speed ramp (with contact damping,
+// see below), the fold's state against simulation on both sides of it, the Hopf point against
+// `eigen`, the report's hysteresis case in a curve, and a start without a cycle. Short variants:
+// the continuation starts at 55 m/s, 1.5 m/s above the fold, from a state on the attractor at
+// 60 m/s; the full diagram from 130 m/s is the README's example (and the benchmark
+// bench_bifurcation).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,22 +30,44 @@ struct Diagram {
     std::string dir;
 };
 
-// One continuation for the tests below (55 m/s down to the fold), computed once.
+// The contact damping of the damped variant (`c_contact_N_s_per_m`, not the report's): 30 kN s/m
+// per wheel, a damping ratio of 1.7 % for the wheelset vertical and roll contact modes.
+const std::string kContactDamping = "parameters.c_contact_N_s_per_m=3e4";
+
+// A continuation from 55 m/s down to the fold, from a state on the hunting attractor at 60 m/s
+// (tests/data/README.md), with the scenario overrides given.
+Diagram continueFrom55(const std::string& dir, std::vector<std::string> overrides) {
+    overrides.push_back("initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv");
+    const Scenario s = loadScenario(kStraight, overrides);
+    ModelSetup m = buildModel(s);
+    BifurcationOptions o;
+    o.fromSpeed_mps = 55;
+    o.toSpeed_mps = 40;
+    o.stopAtFold = true;
+    o.plots = false;
+    return Diagram{bifurcationDiagram(m, s, dir, o), dir};
+}
+
+// The report's model, computed once for the tests below.
 const Diagram& straightFromNear() {
     static bogie::test::TempDir d;
-    static const Diagram diagram = [] {
-        // From a state on the hunting attractor at 60 m/s (tests/data/README.md).
-        const Scenario s = loadScenario(
-            kStraight, {"initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv"});
-        ModelSetup m = buildModel(s);
-        BifurcationOptions o;
-        o.fromSpeed_mps = 55;
-        o.toSpeed_mps = 40;
-        o.stopAtFold = true;
-        o.plots = false;
-        return Diagram{bifurcationDiagram(m, s, d.path(), o), d.path()};
-    }();
+    static const Diagram diagram = continueFrom55(d.path(), {});
     return diagram;
+}
+
+// The collapse of the hunting attractor on a ramp at -0.05 m/s per s from 56 m/s (ten times
+// slower than the report's), from the state at 60 m/s.
+NonlinearCriticalResult verySlowRamp(std::vector<std::string> overrides) {
+    overrides.push_back("initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv");
+    const Scenario s = loadScenario(kStraight, overrides);
+    ModelSetup m = buildModel(s);
+    NonlinearSearchSettings ns;
+    ns.start.speed_mps = 56;
+    ns.settle_s = 5;
+    ns.rate_mps2 = -0.05;
+    ns.minSpeed_mps = 45;
+    return findNonlinearCriticalSpeed(*m.model, *m.integrator, initialState(s, m.model->layout()),
+                                      ns);
 }
 
 // Amplitude (half peak-to-peak) of q1 over the last second of a run of the scenario (with the
@@ -64,32 +87,6 @@ double amplitudeFromFoldState(const std::string& dir, double speed_mps, double d
         *m.model, *m.integrator, 0.0, initialState(s, m.model->layout()), duration_s, 1e-3, &rec);
     EXPECT_FALSE(r.derailed || r.solverFailed);
     return huntingAmplitude(rec, 1.0, {m.model->layout().find("q1")});
-}
-
-// The fold (saddle-node of cycles) is the nonlinear critical speed. The continuation follows the
-// bogie with its undamped contact modes quasi-static (bifurcation_job.h), which moves the fold:
-// measured, 53.57 m/s against the full model's collapse at 54.07 m/s on a ramp at -0.05 m/s per s
-// (ten times slower than the report's; its own lag is below 0.1 m/s: the amplitude falls from 8.3
-// to 3.5 mm within 0.05 m/s). The test holds the approximation to what was measured: the fold
-// below the full model's collapse, by less than 0.7 m/s (the issue asks 0.3 m/s of the exact
-// fold: not met yet, README).
-void checkFoldAgainstAVerySlowRamp(const Diagram& d) {
-    const Scenario s =
-        loadScenario(kStraight, {"initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv"});
-    ModelSetup m = buildModel(s);
-    NonlinearSearchSettings ns;
-    ns.start.speed_mps = 56;
-    ns.settle_s = 5;
-    ns.rate_mps2 = -0.05;
-    ns.minSpeed_mps = 45;
-    const NonlinearCriticalResult r =
-        findNonlinearCriticalSpeed(*m.model, *m.integrator, initialState(s, m.model->layout()), ns);
-    ASSERT_TRUE(r.huntingAtStart);
-    ASSERT_TRUE(r.found);
-    EXPECT_LT(d.report.fold_mps, r.speed_mps)
-        << "fold " << d.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
-    EXPECT_GT(d.report.fold_mps, r.speed_mps - 0.7)
-        << "fold " << d.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
 }
 
 // From the cycle at the fold, 1 m/s above it the bogie keeps hunting (the stable cycle exists
@@ -138,8 +135,7 @@ TEST(Bifurcation, CurveHysteresisCase) {
     BifurcationOptions o;
     o.fromSpeed_mps = 55;
     o.toSpeed_mps = 40;
-    o.stopAtFold = true;
-    o.plots = false;
+    o.plots = false;  // the whole diagram: the unstable branch from the Hopf point too
     const BifurcationReport r = bifurcationDiagram(m, s, d.path(), o);
     ASSERT_TRUE(r.hopfFound);
     EXPECT_NEAR(r.hopf_mps, 50.04, 0.01);  // eigen's linear critical speed at R = 2000 m
@@ -154,6 +150,50 @@ TEST(Bifurcation, CurveHysteresisCase) {
     };
     EXPECT_GT(amplitude(r.fold_mps + 0.35), 2e-4);  // the cycle (0.2-0.3 mm) holds or grows
     EXPECT_LT(amplitude(r.fold_mps - 0.3), 1e-5);   // decays to the equilibrium
+    // The unstable cycle of the subcritical Hopf point, continued from it down in speed, meets
+    // the stable branch at the fold: measured, 12 orbits from 50.10 m/s (0.05 mm, started at a
+    // fifth of the fold's amplitude) down to 48.76 m/s, unstable all the way to the fold's
+    // corner (|mu| 1.003-1.05), whose fold from that side is 0.04 m/s from the stable branch's.
+    // Tolerance 0.15 m/s: the points near this piecewise smooth fold scatter by 0.2 m/s.
+    ASSERT_TRUE(r.json.contains("unstable_from_hopf"));
+    const nlohmann::json& u = r.json["unstable_from_hopf"];
+    ASSERT_TRUE(u.value("fold_found", false)) << u.dump();
+    EXPECT_NEAR(u["fold_speed_mps"].get<double>(), r.fold_mps, 0.15);
+    EXPECT_GE(u["points"].get<int>(), 5);
+    int unstable = 0, first = -1;
+    for (const auto& l : bogie::test::readLines(d.path() + "/branches.csv")) {
+        if (l.rfind("cycle-quasi-static-from-hopf,", 0) != 0) continue;
+        std::vector<std::string> f;
+        std::stringstream ss(l);
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        ASSERT_GT(f.size(), 9u);
+        if (first < 0) first = f[8] == "1" ? 1 : 0;
+        unstable += f[8] == "0" ? 1 : 0;
+    }
+    EXPECT_EQ(first, 0);     // the small cycle near the Hopf point is unstable
+    EXPECT_GE(unstable, 4);  // ... and so on down to the fold
+}
+
+// The fold (saddle-node of cycles) is the nonlinear critical speed; a ramp slow enough to follow
+// the attractor collapses just below it (the cycle outlives the fold by the time it takes to
+// decay). With contact damping the continuation follows the full model (only the frame pitch,
+// undamped and driving nothing, is slaved) and the two agree within the issue's 0.3 m/s;
+// measured: fold 53.58 m/s, collapse 53.42 m/s. Without it (the report's model) they do not, and
+// for a physical reason: the undamped contact modes are excited on the cycle and grow (measured:
+// their deviation from the periodic orbit grows 3-fold in 8 s at 55 m/s), so the simulated
+// attractor is a cycle with contact chatter, not the periodic orbit continued, and it lives down
+// to 54.07 m/s against the orbit's fold at 53.57 m/s (README, *Bifurcation diagram*).
+TEST(Bifurcation, FoldAgreesWithAVerySlowRampWithContactDamping) {
+    bogie::test::TempDir d;
+    const Diagram diagram = continueFrom55(d.path(), {kContactDamping});
+    ASSERT_TRUE(diagram.report.foldFound) << diagram.report.stopReason;
+    const NonlinearCriticalResult r = verySlowRamp({kContactDamping});
+    ASSERT_TRUE(r.huntingAtStart);
+    ASSERT_TRUE(r.found);
+    EXPECT_LT(r.speed_mps, diagram.report.fold_mps + 0.05)  // the ramp's lag: below the fold
+        << "fold " << diagram.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
+    EXPECT_GT(r.speed_mps, diagram.report.fold_mps - 0.3)
+        << "fold " << diagram.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
 }
 
 // One test for the continuation's checks (ctest runs each test in its own process: the ~100 s
@@ -162,10 +202,6 @@ TEST(Bifurcation, StraightTrackShortVariant) {
     const Diagram& d = straightFromNear();
     ASSERT_TRUE(d.report.foldFound) << d.report.stopReason;
     EXPECT_FALSE(d.report.failed);
-    {
-        SCOPED_TRACE("fold against a very slow ramp");
-        checkFoldAgainstAVerySlowRamp(d);
-    }
     {
         SCOPED_TRACE("the fold's state above and below the fold");
         checkFoldState(d);

@@ -165,6 +165,17 @@ OrbitPoint solveOrbit(const std::vector<ShootingProblem*>& workers, double p,
                       const Eigen::VectorXd& y0, double T_s, const ContinuationSettings& s,
                       double direction = -1);
 
+/// An orbit of a given extent along a direction: Newton from y0 = yBase + shift with p and T free,
+/// on the plane through y0 normal to the shift (weighted as the arclength): the orbit's extent
+/// along the shift is held, which excludes yBase itself. It starts the cycle branch at a Hopf
+/// point: yBase the equilibrium there, shift a small multiple of the critical eigenvector's real
+/// part at the phase where it crosses the section (shift[sectionIndex] = 0), T = 2 pi / omega, p
+/// the Hopf point. The tangent is oriented so that p moves in `direction`.
+/// @throws SolverError with p and the residual when it does not converge.
+OrbitPoint solveOrbitAlong(const std::vector<ShootingProblem*>& workers, double p,
+                           const Eigen::VectorXd& yBase, const Eigen::VectorXd& shift, double T_s,
+                           const ContinuationSettings& s, double direction = -1);
+
 /// Pseudo-arclength continuation from a solved orbit along its tangent. Stops at pMin/pMax,
 /// maxPoints, a confirmed fold (stopAtFold), onPoint's reason, or a failure at dsMin (failed, with
 /// the speed and the residual in stopReason); the points computed so far are kept.

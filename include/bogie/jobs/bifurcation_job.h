@@ -3,11 +3,26 @@
 /// The bifurcation diagram of a scenario against speed (`bogie bifurcation`): the equilibrium
 /// branch with its eigenvalues and the Hopf point (linearCriticalSpeed, bisected to 0.01 m/s), and
 /// the hunting limit cycle continued in speed from a cycle found by simulation at the start speed
-/// (periodic_orbit.h, bifurcation.h) through its fold (the saddle-node of cycles: the nonlinear
-/// critical speed) onto the unstable branch towards the Hopf point.
+/// (periodic_orbit.h, bifurcation.h) to its fold (the saddle-node of cycles: the nonlinear
+/// critical speed) and past it as far as it converges. Without stopAtFold, in the subcritical case
+/// (fold more than 1 m/s below the Hopf point), the unstable cycle is also started at the Hopf
+/// point (along the critical eigenvector, a fifth of the fold's amplitude in the leading
+/// wheelset's lateral: solveOrbitAlong) and continued down in speed to where it meets the fold:
+/// branch `<name>-from-hopf`, bifurcation.json `unstable_from_hopf`. (From the fold itself the
+/// branch does not turn onto the unstable cycle when the fold is a corner: measured on the
+/// report's bogie in flange contact.)
+///
+/// Modes without damping of their own (the report's wheelset vertical and roll contact modes,
+/// damping ratio below 1 %, and its frame pitch) are followed quasi-static (phase A, see
+/// BifurcationOptions::exact). For the report's bogie this continued orbit is not the attractor
+/// of a long simulation: its undamped contact modes grow on the cycle (measured at 55 m/s) and the
+/// chattering attractor ends 0.5 m/s above the orbit's fold; with contact damping
+/// (`c_contact_N_s_per_m`, 30 kN s/m: 1.7 %) the contact modes are damped, only the frame pitch is
+/// slaved, and the fold and a very slow ramp agree (README, *Bifurcation diagram*).
 ///
 /// Files in the output folder:
-/// - branches.csv: branch (equilibrium | cycle-quasi-static (phase A) | cycle (the full model)),
+/// - branches.csv: branch (equilibrium | cycle-quasi-static (phase A) | cycle (the full model);
+///   `-from-hopf` appended: the unstable cycle started at the Hopf point),
 ///   speed_mps, period_s (cycles),
 ///   max_lateral_amplitude_m (the largest wheelset lateral half peak-to-peak; 0 on the
 ///   equilibrium), each wheelset's lateral and yaw amplitude NAME_amplitude_UNIT (half
