@@ -43,7 +43,7 @@ void plotDiagram(const std::string& dir, const BifurcationReport& rep, double ra
     std::string s = "set datafile separator ','\nset output '" + png + "'\n";
     s += "set title 'Bifurcation diagram: hunting against speed'\n";
     s += "set xlabel 'speed V [m/s]'\nset ylabel 'largest wheelset lateral amplitude [mm]'\n";
-    s += "set key top left\nset grid\n";
+    s += "set key left center\nset grid\n";
     const std::string f = "'" + dir + "/branches.csv' every ::1";
     // Rows of the branches whose name starts with `branch` (and has `-from-hopf` in it, or not:
     // the two cycle branches are drawn apart, so that no line joins them).
