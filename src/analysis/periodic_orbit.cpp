@@ -188,6 +188,7 @@ OrbitPoint finish(const Vec& z, const Vec& yFull, const Linearization& L, const 
     int trivial = 0;
     for (int j = 1; j < m; ++j)
         if (std::abs(mu[j] - 1.0) < std::abs(mu[trivial] - 1.0)) trivial = j;
+    o.trivial = mu[trivial];
     std::vector<std::pair<std::complex<double>, bool>> rest;
     for (int j = 0; j < m; ++j) {
         if (j == trivial) continue;

@@ -321,11 +321,6 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         for (const WheelsetInfo& w : layout.wheelsets) a = std::max(a, halfRangeOf(rec, w.lateral));
         return a;
     };
-    // A step whose orbit shrinks to less than half the last one's, more than 1 m/s from the Hopf
-    // point, is a jump onto the equilibrium (a solution of the shooting equations for any period,
-    // the section being at its value), not the branch: rejected, so that the step is halved.
-    // Measured at R = 2000 m, 2 deg: from 0.26 mm at 48.96 m/s one step "converged" to 0.006 mm
-    // at 47.66 m/s, 2.4 m/s below the Hopf point, with a stable equilibrium's multipliers.
     // The last orbit recorded by the collapse check, reused by onPoint when it accepts that orbit
     // (one period's integration per point less).
     OrbitPoint recordedOrbit;
@@ -338,6 +333,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         }
         return recorded;
     };
+    // A step whose orbit shrinks to less than half the last one's, more than 1 m/s from the Hopf
+    // point, is a jump onto the equilibrium (a solution of the shooting equations for any period,
+    // the section being at its value), not the branch: rejected, so that the step is halved.
+    // Measured at R = 2000 m, 2 deg: from 0.26 mm at 48.96 m/s one step "converged" to 0.006 mm
+    // at 47.66 m/s, 2.4 m/s below the Hopf point, with a stable equilibrium's multipliers.
     cs.reject = [&](const OrbitPoint&, const OrbitPoint& next) -> std::string {
         if (!(lastAmplitude > 0)) return {};
         const double a = largestLateral(record(next));
@@ -544,17 +544,16 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         return SolverError("bifurcation: " + rep.stopReason);
     };
     // The unstable branch from the Hopf point (subcritical case, a full run: not with
-    // --stop-at-fold): the small cycle along the critical eigenvector (0.5 mm of the leading
-    // wheelset's lateral, at the phase where it crosses the section outwards), continued down in
-    // speed towards the fold, as far as it converges. From the fold itself the branch does not
-    // turn onto it: in flange contact the fold is a corner (measured on the report's bogie: the
-    // steps past 53.6 m/s zig-zag between stable and unstable points there).
+    // --stop-at-fold): the small cycle along the critical eigenvector (a fifth of the fold's
+    // amplitude of the leading wheelset's lateral, at the phase where it crosses the section
+    // outwards), continued down in speed towards the fold, as far as it converges. From the fold
+    // itself the branch does not turn onto it: in flange contact the fold is a corner (measured on
+    // the report's bogie: the steps past 53.6 m/s zig-zag between stable and unstable points
+    // there).
     auto unstableFromHopf = [&](const ContinuationSettings& settings, const std::string& name,
                                 bool slaved, const OrbitPoint& foldOrbit) {
         if (o.stopAtFold || !rep.hopfFound || !rep.foldFound || rep.fold_mps > rep.hopf_mps - 1.0)
             return;
-        if (slaved)
-            for (auto& w : shooting) w->setSlaved(neutralPositions);
         OperatingPoint op = base;
         op.speed_mps = rep.hopf_mps;
         const EigenPoint* guess = nullptr;

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "bogie/common/errors.h"
 #include "bogie/jobs/model_registry.h"
 #include "bogie/parameters/bogie_parameters.h"
@@ -229,8 +231,11 @@ TEST(ParameterSets, BadFiles) {
     test::writeLines(d.file("extra.yaml"), {text + "k7_N_per_m: 5\n"});
     const BogieParameters extra = loadParameters(d.file("extra.yaml"));
     EXPECT_EQ(extra.value("k7_N_per_m"), 5);
+    const std::string k7Line =  // the appended line, after the file's own
+        std::to_string(std::count(text.begin(), text.end(), '\n') + 1);
     EXPECT_THAT(errorOf([&] { extra.requireReportKeys("the reference model"); }),
-                HasSubstr(":43: unknown parameter key 'k7_N_per_m' for the reference model (did "
+                HasSubstr(":" + k7Line +
+                          ": unknown parameter key 'k7_N_per_m' for the reference model (did "
                           "you mean k1_N_per_m"));
     auto noMass = text;
     noMass.replace(noMass.find("m_w_kg"), 6, "#m_w_kg");
