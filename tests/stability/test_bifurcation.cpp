@@ -48,13 +48,6 @@ Diagram continueFrom55(const std::string& dir, std::vector<std::string> override
     return Diagram{bifurcationDiagram(m, s, dir, o), dir};
 }
 
-// The report's model, computed once for the tests below.
-const Diagram& straightFromNear() {
-    static bogie::test::TempDir d;
-    static const Diagram diagram = continueFrom55(d.path(), {});
-    return diagram;
-}
-
 // The collapse of the hunting attractor on a ramp at -0.05 m/s per s from 56 m/s (ten times
 // slower than the report's), from the state at 60 m/s.
 NonlinearCriticalResult verySlowRamp(std::vector<std::string> overrides) {
@@ -92,9 +85,11 @@ double amplitudeFromFoldState(const std::string& dir, double speed_mps, double d
 // From the cycle at the fold, 1 m/s above it the bogie keeps hunting (the stable cycle exists
 // there and the fold's orbit lies in its basin); 1 m/s below it there is no cycle and the motion
 // dies. Thresholds as the acceptance: above 3 mm, below 1 mm after 30 s.
-void checkFoldState(const Diagram& d) {
-    EXPECT_GT(amplitudeFromFoldState(d.dir, d.report.fold_mps + 1.0, 30.0), 3e-3);
-    EXPECT_LT(amplitudeFromFoldState(d.dir, d.report.fold_mps - 1.0, 30.0), 1e-3);
+void checkFoldState(const Diagram& d, const std::vector<std::string>& overrides) {
+    EXPECT_GT(amplitudeFromFoldState(d.dir, d.report.fold_mps + 1.0, 30.0, kStraight, overrides),
+              3e-3);
+    EXPECT_LT(amplitudeFromFoldState(d.dir, d.report.fold_mps - 1.0, 30.0, kStraight, overrides),
+              1e-3);
 }
 
 // The Hopf point of the equilibrium branch is `eigen`'s linear critical speed (117.28 m/s over
@@ -183,28 +178,31 @@ TEST(Bifurcation, CurveHysteresisCase) {
 // their deviation from the periodic orbit grows 3-fold in 8 s at 55 m/s), so the simulated
 // attractor is a cycle with contact chatter, not the periodic orbit continued, and it lives down
 // to 54.07 m/s against the orbit's fold at 53.57 m/s (README, *Bifurcation diagram*).
-TEST(Bifurcation, FoldAgreesWithAVerySlowRampWithContactDamping) {
-    bogie::test::TempDir d;
-    const Diagram diagram = continueFrom55(d.path(), {kContactDamping});
-    ASSERT_TRUE(diagram.report.foldFound) << diagram.report.stopReason;
-    const NonlinearCriticalResult r = verySlowRamp({kContactDamping});
-    ASSERT_TRUE(r.huntingAtStart);
-    ASSERT_TRUE(r.found);
-    EXPECT_LT(r.speed_mps, diagram.report.fold_mps + 0.05)  // the ramp's lag: below the fold
-        << "fold " << diagram.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
-    EXPECT_GT(r.speed_mps, diagram.report.fold_mps - 0.3)
-        << "fold " << diagram.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
-}
-
-// One test for the continuation's checks (ctest runs each test in its own process: the ~100 s
-// continuation is computed once).
+//
+// One test for the continuation's checks (ctest runs each test in its own process: the
+// continuation, about 2 minutes, is computed once): the fold against the slow ramp, the fold's
+// state on both sides of it, the equilibrium branch. With contact damping: the report's model
+// (no contact damping) is the README's example from 130 m/s and the curve case above; its fold
+// from 55 m/s (53.55-53.57 m/s) and its fold state (hunting 1 m/s above, dying 1 m/s below) were
+// measured with this test before it moved to the damped model (one continuation less in CI).
 TEST(Bifurcation, StraightTrackShortVariant) {
-    const Diagram& d = straightFromNear();
+    bogie::test::TempDir dir;
+    const Diagram d = continueFrom55(dir.path(), {kContactDamping});
     ASSERT_TRUE(d.report.foldFound) << d.report.stopReason;
     EXPECT_FALSE(d.report.failed);
     {
+        SCOPED_TRACE("fold against a very slow ramp");
+        const NonlinearCriticalResult r = verySlowRamp({kContactDamping});
+        ASSERT_TRUE(r.huntingAtStart);
+        ASSERT_TRUE(r.found);
+        EXPECT_LT(r.speed_mps, d.report.fold_mps + 0.05)  // the ramp's lag: below the fold
+            << "fold " << d.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
+        EXPECT_GT(r.speed_mps, d.report.fold_mps - 0.3)
+            << "fold " << d.report.fold_mps << " m/s, ramp collapse " << r.speed_mps << " m/s";
+    }
+    {
         SCOPED_TRACE("the fold's state above and below the fold");
-        checkFoldState(d);
+        checkFoldState(d, {kContactDamping});
     }
     {
         SCOPED_TRACE("equilibrium branch");
