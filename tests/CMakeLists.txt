@@ -17,18 +17,22 @@ bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
 bogie_add_test(test_sweep stability/test_sweep.cpp stability/test_grid_sweep.cpp)
 bogie_add_test(test_periodic_orbit stability/test_periodic_orbit.cpp)
-# The bogie's bifurcation diagram (about 70 s): label 'long', so that the sanitizer pass of
-# .ci/run (label 'unit') leaves it out; the README's test command runs it.
-add_executable(test_bifurcation stability/test_bifurcation.cpp)
-target_link_libraries(test_bifurcation PRIVATE bogie_jobs bogie_warnings GTest::gtest_main GTest::gmock)
-target_include_directories(test_bifurcation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(test_bifurcation PRIVATE
-  BOGIE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  BOGIE_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
-  BOGIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BOGIE_EXE="$<TARGET_FILE:bogie>")
-gtest_discover_tests(test_bifurcation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)
-add_dependencies(test_bifurcation bogie)
+# The bogie's bifurcation diagrams (2-3 minutes): label 'long', so that the sanitizer pass of
+# .ci/run (label 'unit', built with BOGIE_BUILD_LONG_TESTS=OFF) leaves them out; the README's test
+# command runs them.
+if(BOGIE_BUILD_LONG_TESTS)
+  add_executable(test_bifurcation stability/test_bifurcation.cpp)
+  target_link_libraries(test_bifurcation PRIVATE bogie_jobs bogie_warnings GTest::gtest_main
+                                                 GTest::gmock)
+  target_include_directories(test_bifurcation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_bifurcation PRIVATE
+    BOGIE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    BOGIE_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
+    BOGIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BOGIE_EXE="$<TARGET_FILE:bogie>")
+  gtest_discover_tests(test_bifurcation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)
+  add_dependencies(test_bifurcation bogie)
+endif()
 add_dependencies(test_sweep bogie)
 bogie_add_test(test_io io/test_crash_safety.cpp io/test_gnuplot.cpp)
 bogie_add_test(test_bad_inputs bad_inputs/test_bad_inputs.cpp)

@@ -8,5 +8,5 @@ speed_mps: 130
 end_time_s: 10
 output_step_s: 0.001
 initial: {q1: 0.001}
-solver: {name: bdf, rtol: 1.0e-8}   # or sdirk (ARKODE, as the report), slower
+solver: {name: erk, rtol: 1.0e-8}   # or bdf (CVODE), sdirk (ARKODE, as the report): slower
 simbody_solver: {name: rk-merson, rtol: 1.0e-6}   # used by --model simbody

@@ -214,6 +214,13 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // default rate scale 100 and 0.007 with 1.
     Scenario shootingScenario = s;
     shootingScenario.solver.rateScale_per_s = 1;
+    // The reference model's explicit solver (erk, the default) is stability-limited on
+    // the contact modes: its step-size control makes the flow too rough a function of its start
+    // for Newton near the fold (measured, straight track: with erk the branch ends at 53.29 m/s,
+    // scaled residual 3.7e-2, where bdf reaches the fold at 53.60). The workers integrate with
+    // CVODE BDF; the start cycle is simulated with the scenario's solver.
+    if (m.kind == "reference" && isExplicitSundialsSolver(shootingScenario.solver.name))
+        shootingScenario.solver.name = "bdf";
     // Simbody's integrators control a relative accuracy only: at the multibody default of 1e-6
     // the start orbit's Newton stalls at 130 m/s (scaled residual 3.5e-2, measured); the workers
     // integrate at 1e-8 at most.
@@ -222,6 +229,18 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     std::vector<ModelSetup> setups;
     for (int k = 0; k < o.threads; ++k)
         setups.push_back(buildModel(shootingScenario, o.modelOverride));
+    // The orbits' recordings (their amplitudes, the scales of the arclength metric, the fold's
+    // start amplitude for the Hopf branch) integrate at the scenario's tolerances, with BDF too
+    // where the scenario's solver is the explicit one: the arclength steps depend on the scales,
+    // and the branch from the Hopf point in the R = 2000 m case on its steps (measured: with the
+    // scales of erk recordings it takes 6 orbits to 48.63 m/s instead of 12 to 48.76).
+    Scenario recordingScenario = s;
+    if (m.kind == "reference" && isExplicitSundialsSolver(recordingScenario.solver.name))
+        recordingScenario.solver.name = "bdf";
+    ModelSetup recorder = buildModel(recordingScenario, o.modelOverride);
+    BogieModel& recModel = *recorder.model;
+    TimeIntegrator& recIntegrator = *recorder.integrator;
+    rep.json["shooting_integrator"] = setups.front().integrator->name();
     std::vector<std::unique_ptr<VehicleShooting>> shooting;
     for (auto& e : setups)
         shooting.push_back(std::make_unique<VehicleShooting>(*e.model, *e.integrator, base));
@@ -237,7 +256,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         provisional.p = from;
         provisional.period_s = sc.period_s;
         provisional.y0 = sc.y0;
-        cs.scale = orbitScales(recordOrbit(*m.model, *m.integrator, base, provisional, 200), layout,
+        cs.scale = orbitScales(recordOrbit(recModel, recIntegrator, base, provisional, 200), layout,
                                &cs.neutralShareScale);
         // Neutral states: the coordinates (position and rate) of the modes without damping of
         // their own at the start speed's equilibrium: nearly undamped above the hunting band
@@ -328,7 +347,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     auto record = [&](const OrbitPoint& op) -> const TrajectoryRecorder& {
         if (!(recordedOrbit.p == op.p && recordedOrbit.period_s == op.period_s &&
               recordedOrbit.y0.size() == op.y0.size() && recordedOrbit.y0 == op.y0)) {
-            recorded = recordOrbit(*m.model, *m.integrator, base, op, 200);
+            recorded = recordOrbit(recModel, recIntegrator, base, op, 200);
             recordedOrbit = op;
         }
         return recorded;
@@ -425,7 +444,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
             rep.foldFrequency_Hz = 1.0 / cr.foldOrbit.period_s;
             writeStateCsv(dir + "/fold_state.csv", layout, cr.foldOrbit.y0);
             const TrajectoryRecorder rec =
-                recordOrbit(*m.model, *m.integrator, base, cr.foldOrbit, 200);
+                recordOrbit(recModel, recIntegrator, base, cr.foldOrbit, 200);
             double maxLat = 0;
             for (const WheelsetInfo& w : layout.wheelsets)
                 maxLat = std::max(maxLat, halfRangeOf(rec, w.lateral));
@@ -575,7 +594,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
             // a start of 0.5 mm, twice the fold's, converged onto the stable branch instead)
             const double amplitude = std::max(
                 2e-5,
-                0.2 * halfRangeOf(recordOrbit(*m.model, *m.integrator, base, foldOrbit, 200), lat));
+                0.2 * halfRangeOf(recordOrbit(recModel, recIntegrator, base, foldOrbit, 200), lat));
             Eigen::VectorXd shift(layout.size());
             for (int k = 0; k < layout.size(); ++k)
                 shift[k] =

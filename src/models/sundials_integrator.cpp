@@ -1,6 +1,8 @@
-// SUNDIALS ARKODE (SDIRK/ESDIRK) and CVODE (BDF) behind the TimeIntegrator interface.
+// SUNDIALS ARKODE (SDIRK/ESDIRK, explicit Runge-Kutta) and CVODE (BDF) behind the TimeIntegrator
+// interface.
 
 #include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -45,29 +47,6 @@ void errorHandler(int, const char* module, const char* function, char* msg, void
     d->solverMessage = std::string(module) + "/" + function + ": " + msg;
 }
 
-int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
-    auto* d = static_cast<CallbackData*>(user);
-    ++d->rhsCount;
-    Eigen::Map<StateVector> ydot(N_VGetArrayPointer(ydotv), d->n);
-    try {
-        d->y = Eigen::Map<const StateVector>(N_VGetArrayPointer(yv), d->n);
-        d->model->rhs(t, d->y, d->work);
-        ydot = d->work;
-        if (!d->work.allFinite()) return 1;  // recoverable: the solver retries with a smaller step
-    } catch (const DerailmentError& e) {
-        d->derailment = e;
-        // recoverable: a trial step may overshoot; persistent failure is derailment
-        return ++d->derailedEvaluations > CallbackData::maxDerailedEvaluations ? -1 : 1;
-    } catch (const SolverError& e) {
-        d->otherError = e.what();
-        return 1;  // recoverable (NaN in a trial stage); persistent failure ends the run
-    } catch (const std::exception& e) {
-        d->otherError = e.what();
-        return -1;
-    }
-    return 0;
-}
-
 std::string describeState(const StateVector& y, const StateLayout& layout) {
     std::ostringstream s;
     int worst = 0;
@@ -80,6 +59,37 @@ std::string describeState(const StateVector& y, const StateLayout& layout) {
     }
     s << "largest state " << layout.name(worst) << " = " << y[worst] << " " << layout[worst].unit;
     return s.str();
+}
+
+int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
+    auto* d = static_cast<CallbackData*>(user);
+    ++d->rhsCount;
+    Eigen::Map<StateVector> ydot(N_VGetArrayPointer(ydotv), d->n);
+    try {
+        d->y = Eigen::Map<const StateVector>(N_VGetArrayPointer(yv), d->n);
+        d->model->rhs(t, d->y, d->work);
+        ydot = d->work;
+        if (!d->work.allFinite()) {
+            // recoverable for the implicit solvers (they retry with a smaller step); an explicit
+            // one stops, and this says why
+            std::ostringstream m;
+            m << "the right-hand side is not finite at t = " << t << " s ("
+              << describeState(d->y, d->model->layout()) << ")";
+            d->otherError = m.str();
+            return 1;
+        }
+    } catch (const DerailmentError& e) {
+        d->derailment = e;
+        // recoverable: a trial step may overshoot; persistent failure is derailment
+        return ++d->derailedEvaluations > CallbackData::maxDerailedEvaluations ? -1 : 1;
+    } catch (const SolverError& e) {
+        d->otherError = e.what();
+        return 1;  // recoverable (NaN in a trial stage); persistent failure ends the run
+    } catch (const std::exception& e) {
+        d->otherError = e.what();
+        return -1;
+    }
+    return 0;
 }
 
 std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
@@ -104,7 +114,7 @@ std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
 
 class SundialsIntegrator : public TimeIntegrator {
   public:
-    enum class Kind { Sdirk, Esdirk, Bdf };
+    enum class Kind { Sdirk, Esdirk, Bdf, Erk };
 
     SundialsIntegrator(BogieModel& model, const SolverSettings& settings, Kind kind)
         : m_settings(settings), m_kind(kind) {
@@ -144,6 +154,8 @@ class SundialsIntegrator : public TimeIntegrator {
                 return "esdirk (SUNDIALS ARKODE, ESDIRK 7-stage order 5)";
             case Kind::Bdf:
                 return "bdf (SUNDIALS CVODE, variable-order BDF)";
+            case Kind::Erk:
+                return "erk (SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4), explicit)";
         }
         return "";
     }
@@ -168,6 +180,15 @@ class SundialsIntegrator : public TimeIntegrator {
             if (m_settings.maxStep_s > 0) flag |= CVodeSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= CVodeSetMaxErrTestFails(m_mem, 20);
             flag |= CVodeSetErrHandlerFn(m_mem, errorHandler, &m_data);
+        } else if (explicitKind()) {
+            m_mem = ERKStepCreate(rhsCallback, t0, m_y, m_ctx);
+            flag |= ERKStepSetUserData(m_mem, &m_data);
+            flag |= ERKStepSVtolerances(m_mem, m_settings.rtol, m_atol);
+            flag |= ERKStepSetTableNum(m_mem, ARKODE_DORMAND_PRINCE_7_4_5);
+            flag |= ERKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
+            if (m_settings.maxStep_s > 0) flag |= ERKStepSetMaxStep(m_mem, m_settings.maxStep_s);
+            flag |= ERKStepSetMaxErrTestFails(m_mem, 20);
+            flag |= ERKStepSetErrHandlerFn(m_mem, errorHandler, &m_data);
         } else {
             m_mem = ARKStepCreate(nullptr, rhsCallback, t0, m_y, m_ctx);
             flag |= ARKStepSetUserData(m_mem, &m_data);
@@ -187,16 +208,18 @@ class SundialsIntegrator : public TimeIntegrator {
     const StateVector& advanceTo(double tOut) override {
         sunrealtype tReached = m_t;
         m_data.derailedEvaluations = 0;
-        const int flag = m_kind == Kind::Bdf
-                             ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
-                             : ARKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL);
+        m_data.otherError.clear();  // a trial step's failure that the solver got past is no news
+        const int flag = m_kind == Kind::Bdf ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
+                         : explicitKind() ? ERKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL)
+                                          : ARKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL);
         m_out = Eigen::Map<const StateVector>(N_VGetArrayPointer(m_y), m_data.n);
         const StateVector& y = m_out;
         if (flag < 0) {
             if (m_data.derailment) throw *m_data.derailment;
             // The flag names are malloc'ed by SUNDIALS; the caller frees them.
-            char* flagName =
-                m_kind == Kind::Bdf ? CVodeGetReturnFlagName(flag) : ARKStepGetReturnFlagName(flag);
+            char* flagName = m_kind == Kind::Bdf ? CVodeGetReturnFlagName(flag)
+                             : explicitKind()    ? ERKStepGetReturnFlagName(flag)
+                                                 : ARKStepGetReturnFlagName(flag);
             const std::string flagText = flagName ? flagName : "?";
             std::free(flagName);
             std::ostringstream m;
@@ -205,6 +228,14 @@ class SundialsIntegrator : public TimeIntegrator {
               << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
               << (m_data.solverMessage.empty() ? "" : "; " + m_data.solverMessage)
               << ". Likely cause: " << likelyCause(flag, m_kind == Kind::Bdf, m_settings);
+            throw SolverError(m.str());
+        }
+        if (!m_out.allFinite()) {
+            // an explicit solver does not retry a step whose stages went non-finite
+            std::ostringstream m;
+            m << "solver " << name() << ": the state is not finite at t = " << tReached << " s ("
+              << describeState(y, m_data.model->layout())
+              << "): the solution went bad; check the initial state and the parameters";
             throw SolverError(m.str());
         }
         m_data.derailment.reset();
@@ -224,6 +255,11 @@ class SundialsIntegrator : public TimeIntegrator {
             s.errorTestFailures = v;
             CVodeGetNumNonlinSolvConvFails(m_mem, &v);
             s.nonlinearFailures = v;
+        } else if (explicitKind()) {
+            ERKStepGetNumSteps(m_mem, &v);
+            s.steps = v;
+            ERKStepGetNumErrTestFails(m_mem, &v);
+            s.errorTestFailures = v;
         } else {
             ARKStepGetNumSteps(m_mem, &v);
             s.steps = v;
@@ -239,10 +275,14 @@ class SundialsIntegrator : public TimeIntegrator {
     }
 
   private:
+    bool explicitKind() const { return m_kind == Kind::Erk; }
+
     void freeMem() {
         if (!m_mem) return;
         if (m_kind == Kind::Bdf) {
             CVodeFree(&m_mem);
+        } else if (explicitKind()) {
+            ERKStepFree(&m_mem);
         } else {
             ARKStepFree(&m_mem);
         }
@@ -264,11 +304,13 @@ class SundialsIntegrator : public TimeIntegrator {
 
 }  // namespace
 
-std::vector<std::string> sundialsIntegratorNames() { return {"sdirk", "esdirk", "bdf"}; }
+std::vector<std::string> sundialsIntegratorNames() { return {"sdirk", "esdirk", "bdf", "erk"}; }
+
+bool isExplicitSundialsSolver(const std::string& name) { return name.empty() || name == "erk"; }
 
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
                                                        const SolverSettings& settings) {
-    const std::string n = settings.name.empty() ? "bdf" : settings.name;
+    const std::string n = settings.name.empty() ? "erk" : settings.name;
     if (n == "sdirk") {
         return std::make_unique<SundialsIntegrator>(model, settings,
                                                     SundialsIntegrator::Kind::Sdirk);
@@ -280,8 +322,11 @@ std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
     if (n == "bdf") {
         return std::make_unique<SundialsIntegrator>(model, settings, SundialsIntegrator::Kind::Bdf);
     }
+    if (n == "erk") {
+        return std::make_unique<SundialsIntegrator>(model, settings, SundialsIntegrator::Kind::Erk);
+    }
     throw InputError("solver.name '" + n +
-                     "' is not a solver of the reference model (known: sdirk, esdirk, bdf)");
+                     "' is not a solver of the reference model (known: erk, bdf, sdirk, esdirk)");
 }
 
 }  // namespace bogie

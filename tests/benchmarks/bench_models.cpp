@@ -1,6 +1,7 @@
 // Both models side by side: simulated seconds per wall second for 10 s of straight track at
 // 130 m/s (hunting) from q1 = 1 mm, report parameters, report-equivalent table, no output files
-// (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS CVODE BDF;
+// (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS ARKODE ERKStep
+// (Dormand-Prince, the default) and CVODE BDF;
 // multibody: Simbody RK Merson and CPodes (BDF); the full car (models/full-car.urdf, 66 states,
 // DYTSI's parameters, cubic table) from ws1_y = 1 mm. Counter sim_s_per_wall_s.
 // BM_Rhs_*: one right-hand side evaluation of each model at a hunting state, its time and the heap
@@ -69,15 +70,17 @@ void run(benchmark::State& state, BogieModel& model, TimeIntegrator& integ) {
     state.counters["steps"] = static_cast<double>(steps);
 }
 
-void BM_Reference_BDF(benchmark::State& state) {
+void reference(benchmark::State& state, const char* solver) {
     ReferenceModel model(params(), table());
     model.setProgram(hunting());
     SolverSettings s;
-    s.name = "bdf";
+    s.name = solver;
     s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
     auto integ = makeSundialsIntegrator(model, s);
     run(state, model, *integ);
 }
+void BM_Reference_ERK(benchmark::State& state) { reference(state, "erk"); }
+void BM_Reference_BDF(benchmark::State& state) { reference(state, "bdf"); }
 
 void multibody(benchmark::State& state, const char* solver) {
     MultibodyModel model("", params(), table());
@@ -160,6 +163,7 @@ void BM_Rhs_FullCar(benchmark::State& state) {
 }  // namespace
 
 // Argument: -log10(rtol).
+BENCHMARK(BM_Reference_ERK)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_RKMerson)->Arg(6)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_CPodes)->Arg(6)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);

@@ -51,10 +51,10 @@ struct Config {
     bool truth = false;  ///< the tight-tolerance run the others are compared with
     std::string label() const {
         char b[160];
-        std::snprintf(b, sizeof b, "%s %s rtol %.0e%s", model.c_str(), solver.c_str(), rtol,
-                      rateScale != 1
-                          ? (" rate x" + std::to_string(static_cast<int>(rateScale))).c_str()
-                          : "");
+        std::snprintf(
+            b, sizeof b, "%s %s rtol %.0e atol %.0e%s", model.c_str(), solver.c_str(), rtol, atol,
+            rateScale != 1 ? (" rate x" + std::to_string(static_cast<int>(rateScale))).c_str()
+                           : "");
         return b;
     }
 };
@@ -138,6 +138,10 @@ std::vector<Config> configs() {
         for (double rtol : {1e-6, 1e-7, 1e-8}) v.push_back({"reference", "bdf", rtol, 1e-9, k});
     for (double k : {1.0, 300.0})
         for (double rtol : {1e-6, 1e-8}) v.push_back({"reference", "sdirk", rtol, 1e-9, k});
+    for (double atol : {1e-9, 1e-8})
+        for (double rtol : {1e-5, 1e-6, 1e-7, 1e-8})
+            v.push_back({"reference", "erk", rtol, atol, 100});
+    for (double rtol : {1e-6, 1e-8}) v.push_back({"reference", "erk", rtol, 1e-9, 1});
     v.push_back({"multibody", "rk-merson", 1e-9, 1e-9, 1, true});
     for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7})
         v.push_back({"multibody", "rk-merson", rtol, 1e-9, 1});
@@ -153,6 +157,9 @@ std::vector<Config> nonlinearConfigs() {
             {"reference", "bdf", 1e-8, 1e-9, 100},
             {"reference", "bdf", 1e-8, 1e-9, 300},
             {"reference", "bdf", 1e-6, 1e-9, 300},
+            {"reference", "erk", 1e-8, 1e-9, 100},
+            {"reference", "erk", 1e-6, 1e-9, 100},
+            {"reference", "erk", 1e-6, 1e-8, 100},
             {"multibody", "rk-merson", 1e-8, 1e-9, 1, true},
             {"multibody", "rk-merson", 1e-6, 1e-9, 1},
             {"multibody", "rk-merson", 1e-5, 1e-9, 1},
@@ -199,13 +206,16 @@ void writeOutputs(const std::string& dir) {
         return c.model + " " + c.solver +
                (c.rateScale != 1 ? " rate x" + std::to_string(static_cast<int>(c.rateScale))
                                  : std::string()) +
+               (c.model == "reference" && !c.truth && c.atol != 1e-9 ? " atol 1e-8"
+                                                                     : std::string()) +
                (c.truth ? " (tight: the reference)" : "");
     };
     auto selectOf = [](const std::string& study, const Config& c) {
-        char rs[32];
+        char rs[32], at[32];
         std::snprintf(rs, sizeof rs, "%g", c.rateScale);
+        std::snprintf(at, sizeof at, "%g", c.atol);
         return "(strcol(1) eq '" + study + "' && strcol(2) eq '" + c.model + "' && strcol(3) eq '" +
-               c.solver + "' && abs($7 - " + rs + ") < 1e-9" +
+               c.solver + "' && abs($7 - " + rs + ") < 1e-9 && abs($6 / " + at + " - 1) < 1e-6" +
                (c.truth ? " && $16 == 1" : " && $16 == 0") + ")";
     };
     for (const Config& c : configs()) {
@@ -215,8 +225,11 @@ void writeOutputs(const std::string& dir) {
         for (const auto& x : amp) seen = seen || x.title == name;
         if (seen) continue;
         const std::string select = selectOf("cycle", c);
-        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, "linespoints pt 7"});
-        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, "linespoints pt 7"});
+        // the explicit solver's series drawn with squares and thicker lines (more series than
+        // gnuplot has colours)
+        const std::string style = c.solver == "erk" ? "linespoints pt 5 lw 2" : "linespoints pt 7";
+        amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, style});
+        freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, style});
     }
     // the nonlinear critical speed itself (it is read every 0.1 s of the ramp, in steps of
     // 0.05 m/s, so its error is 0 or a multiple of 0.05 m/s), every run including the tight one
@@ -226,7 +239,9 @@ void writeOutputs(const std::string& dir) {
         for (const auto& x : crit) seen = seen || x.title == name;
         if (seen) continue;
         crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", name,
-                        c.truth ? "points pt 6 ps 2" : "linespoints pt 7"});
+                        c.truth             ? "points pt 6 ps 2"
+                        : c.solver == "erk" ? "linespoints pt 5 lw 2"
+                                            : "linespoints pt 7"});
     }
     const std::string logs = "set logscale xy\nset format y '%.0e'\nset datafile missing 'nan'\n";
     linePlot(dir + "/work_precision_cycle.png",

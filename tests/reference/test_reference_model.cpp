@@ -31,7 +31,8 @@ OperatingProgram straight(double v) {
     return p;
 }
 
-// Integrates with CVODE BDF at the given tolerances, returning the trajectory.
+// Integrates with CVODE BDF (or the solver named; "": the default) at the given tolerances,
+// returning the trajectory.
 TrajectoryRecorder run(BogieModel& m, const StateVector& y0, double tEnd, double rtol = 1e-8,
                        double atol = 1e-10, const std::string& solver = "bdf") {
     SolverSettings s;
@@ -43,6 +44,28 @@ TrajectoryRecorder run(BogieModel& m, const StateVector& y0, double tEnd, double
     const SimulationResult r = runSimulation(m, *integ, 0.0, y0, tEnd, 1e-3, &rec);
     EXPECT_FALSE(r.derailed) << r.derailmentMessage;
     return rec;
+}
+
+struct Solver {
+    std::string name;  ///< "": the default
+    double rtol, atol;
+};
+
+// The largest difference of q1 between two solvers over 2 s on the 130 m/s limit cycle (report
+// parameters), both from the same state on it (reached by a 6 s run from q1 = 1 mm).
+double q1DifferenceOnTheCycle(const Solver& a, const Solver& b) {
+    ReferenceModel m(reportParams(), dytsi());
+    m.setProgram(straight(130));
+    StateVector y0 = reportState();
+    y0[st::q1] = 1e-3;
+    const StateVector yc = run(m, y0, 6.0, 1e-8, 1e-9).y.back();
+    const auto ra = run(m, yc, 2.0, a.rtol, a.atol, a.name);
+    const auto rb = run(m, yc, 2.0, b.rtol, b.atol, b.name);
+    EXPECT_EQ(ra.t.size(), rb.t.size());
+    double maxDiff = 0;
+    for (std::size_t i = 0; i < std::min(ra.t.size(), rb.t.size()); ++i)
+        maxDiff = test::maxAbs(maxDiff, ra.y[i][st::q1] - rb.y[i][st::q1]);
+    return maxDiff;
 }
 
 }  // namespace
@@ -258,20 +281,21 @@ TEST(ReferenceModelDynamics, HuntsAt130JustUnder6Hz) {
 // (tolerance) x (growth of perturbations over the run). On the limit cycle perturbations along the
 // orbit neither grow nor decay, so we allow 1e-3 of the 5 mm amplitude: 5 um on q1.
 TEST(ReferenceModelDynamics, SdirkAndBdfAgreeOnHuntingRun) {
-    ReferenceModel m(reportParams(), dytsi());
-    m.setProgram(straight(130));
-    StateVector y0 = reportState();
-    y0[st::q1] = 1e-3;
-    const auto settle = run(m, y0, 6.0, 1e-8, 1e-9);
-    const StateVector yc = settle.y.back();
-    const auto a = run(m, yc, 2.0, 1e-8, 1e-10, "bdf");
-    const auto b = run(m, yc, 2.0, 1e-8, 1e-10, "sdirk");
-    ASSERT_EQ(a.t.size(), b.t.size());
-    double maxDiff = 0;
-    for (std::size_t i = 0; i < a.t.size(); ++i) {
-        maxDiff = test::maxAbs(maxDiff, a.y[i][st::q1] - b.y[i][st::q1]);
-    }
+    const double maxDiff = q1DifferenceOnTheCycle({"bdf", 1e-8, 1e-10}, {"sdirk", 1e-8, 1e-10});
     EXPECT_LT(maxDiff, 5e-6) << "max |q1_bdf - q1_sdirk| = " << maxDiff;
+}
+
+// The default solver, ARKODE's explicit Dormand-Prince 5(4) (erk), at the default tolerances
+// (rtol 1e-8, atol 1e-9, rates x 100 1/s) against CVODE BDF at rtol 1e-10, atol 1e-12 on the same
+// 2 s on the 130 m/s limit cycle (reached by a 6 s run): the explicit solver's step is held by the
+// stability of the 230-280 Hz contact modes, and this checks that it follows the vehicle's motion
+// as accurately as the implicit one. Tolerance as above: 1e-3 of the 5 mm amplitude, 5 um on q1
+// (measured 0.3 um).
+TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
+    const SolverSettings defaults;
+    const double maxDiff =
+        q1DifferenceOnTheCycle({"bdf", 1e-10, 1e-12}, {"", defaults.rtol, defaults.atol});
+    EXPECT_LT(maxDiff, 5e-6) << "max |q1_bdf - q1_erk| = " << maxDiff;
 }
 
 // The rates' absolute tolerance is atol x rateScale_per_s (time_integrator.h): weighing them by the

@@ -4,8 +4,8 @@
 ///
 /// An integrator advances the state to requested output times (dense output: the solver's own step
 /// sequence is not disturbed by the output grid). The reference model uses SUNDIALS (ARKODE with an
-/// SDIRK table as the report's SDIRK, or CVODE BDF); the multibody model brings Simbody's
-/// integrators behind the same interface.
+/// SDIRK table as the report's SDIRK, ARKODE ERKStep explicit Runge-Kutta, or CVODE BDF); the
+/// multibody model brings Simbody's integrators behind the same interface.
 
 #include <memory>
 #include <string>
@@ -56,10 +56,15 @@ class TimeIntegrator {
 };
 
 /// SUNDIALS integrators for a model that provides rhs():
-/// "bdf" (default):   CVODE variable-order BDF, dense Newton, finite-difference Jacobian
-///                    (about 10 times faster than sdirk on the hunting runs at rtol 1e-8);
+/// "erk" (default):   ARKODE ERKStep, explicit Dormand-Prince 5(4) with its error estimate; no
+///                    Jacobian, no linear solve. Its step is held by the stability of the lightly
+///                    damped wheelset contact modes (|lambda| ~ 1700 1/s), not by accuracy: on the
+///                    130 m/s limit cycle 2.2 k steps per simulated second, about twice as fast as
+///                    bdf at the same accuracy (bench_work_precision, README "Work precision");
+/// "bdf":             CVODE variable-order BDF, dense Newton, finite-difference Jacobian (the
+///                    bifurcation job's shooting flows: smooth in their start state);
 /// "sdirk":           ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
-///                    dense Newton with a finite-difference Jacobian;
+///                    dense Newton with a finite-difference Jacobian (the report's solver);
 /// "esdirk":          ARKODE ESDIRK 7-stage 5th order (Kennedy-Carpenter).
 /// @throws InputError for an unknown name.
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
@@ -67,5 +72,8 @@ std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
 
 /// Names accepted by makeSundialsIntegrator.
 std::vector<std::string> sundialsIntegratorNames();
+
+/// True for the reference model's explicit solver ("erk", the default when the name is empty).
+bool isExplicitSundialsSolver(const std::string& name);
 
 }  // namespace bogie

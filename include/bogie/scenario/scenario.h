@@ -22,7 +22,8 @@
 /// #   or {from: DIR/final_state.csv}, optionally with overrides beside `from`
 /// ramps: {speed_mps: {rate: -0.5}, radius_m: {rate: -20}, superelevation_deg: {rate: 0.2}}
 /// solver: {name: sdirk, rtol: 1.0e-8, atol: 1.0e-10, max_step_s: 0.01}
-/// #   reference model: bdf (CVODE, default) | sdirk (ARKODE SDIRK4, as the report) | esdirk;
+/// #   reference model: erk (ARKODE Dormand-Prince, default) | bdf (CVODE) |
+/// #   sdirk (ARKODE SDIRK4, as the report) | esdirk;
 /// #   simbody: rk-merson (default) | rk3 | rk2 | semi-explicit-euler2
 /// simbody_solver: {name: rk-merson, rtol: 1.0e-6}   # used instead of `solver` by the simbody
 /// #   model, so that one scenario holds the settings of both (e.g. for `bogie compare`)

@@ -14,7 +14,9 @@ namespace bogie {
 
 namespace {
 
-bool isSundialsName(const std::string& n) { return n == "sdirk" || n == "esdirk" || n == "bdf"; }
+bool isSundialsName(const std::string& n) {
+    return n == "sdirk" || n == "esdirk" || n == "bdf" || n == "erk";
+}
 
 class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
   public:
