@@ -146,9 +146,11 @@ TEST(Bifurcation, CurveHysteresisCase) {
     EXPECT_GT(amplitude(r.fold_mps + 0.35), 2e-4);  // the cycle (0.2-0.3 mm) holds or grows
     EXPECT_LT(amplitude(r.fold_mps - 0.3), 1e-5);   // decays to the equilibrium
     // The unstable cycle of the subcritical Hopf point, continued from it down in speed, meets
-    // the stable branch at the fold: measured, 12 orbits from 50.10 m/s (0.05 mm, started at a
-    // fifth of the fold's amplitude) down to 48.76 m/s, unstable all the way to the fold's
-    // corner (|mu| 1.003-1.05), whose fold from that side is 0.04 m/s from the stable branch's.
+    // the stable branch at the fold: measured, 7 orbits from 50.10 m/s (0.05 mm, started at a
+    // fifth of the fold's amplitude), unstable down to 48.89 m/s (|mu| 1.008-1.031, on the
+    // unstable cycles the stable branch comes back along past its fold), then a step onto a
+    // stable cycle at 48.67 m/s: lowest speed 48.66 m/s, 0.06 from the stable branch's fold (the
+    // previous version, whose start cycle was simulated with BDF: 12 orbits to 48.76, 0.04).
     // Tolerance 0.15 m/s: the points near this piecewise smooth fold scatter by 0.2 m/s.
     ASSERT_TRUE(r.json.contains("unstable_from_hopf"));
     const nlohmann::json& u = r.json["unstable_from_hopf"];

@@ -56,6 +56,8 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
     // contact damping (not in the report): vertical, at the wheel's lever aw (roll phi > 0 lifts
     // the left wheel), on the wheel's vertical velocity zdot +- aw phidot over its rail
     const double cz = m_options.contactForces ? p.c_contact_N_s_per_m : 0.0;
+    // each angle's sine and cosine once (the compiler may not merge repeated calls: errno)
+    const double cosSE = std::cos(phiSE);
 
     for (int side : {LEFT, RIGHT}) {
         // find_rsgeodata: the left wheel reads the table at y, the right wheel at -y.
@@ -65,12 +67,16 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
         const double aw = g.aw_m;
         const double at = g.aR_m;
         const double delta = g.delta_rad;
+        const double sinDelta = std::sin(delta), cosDelta = std::cos(delta);
+        // the contact angle in the track frame: delta + phi (left), delta - phi (right)
+        const double deltaT = side == LEFT ? delta + phi : delta - phi;
+        const double sinDeltaT = std::sin(deltaT), cosDeltaT = std::cos(deltaT);
 
         // dynamic_aux: additional penetration (Appendix D), Hertz update of N, a, b.
-        const double dq = side == LEFT ? -(at - y_lat - aw - phi * r) * std::sin(delta + phi) +
-                                             (-z_ver - phi * aw) * std::cos(delta + phi)
-                                       : (-at - y_lat + aw - phi * r) * std::sin(delta - phi) +
-                                             (-z_ver + phi * aw) * std::cos(delta - phi);
+        const double dq =
+            side == LEFT
+                ? -(at - y_lat - aw - phi * r) * sinDeltaT + (-z_ver - phi * aw) * cosDeltaT
+                : (-at - y_lat + aw - phi * r) * sinDeltaT + (-z_ver + phi * aw) * cosDeltaT;
         const NormalContact nc = updateNormalContact(g, dq);
 
         // xi_{f,r}{l,r}{x,y,s}: creepages (ch. 2.4), with the curve terms.
@@ -78,24 +84,20 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
         const double psia = psi + alpha;
         if (side == LEFT) {
             xi_x = (v + psia * ydot + r * (psia * phidot - (Omega0 + beta)) - aw * psidot +
-                    a * v * std::cos(phiSE) * k) /
+                    a * v * cosSE * k) /
                    v;
-            xi_y = ((-v * psia * (1 + a * std::cos(phiSE) * k) + phi * zdot + ydot + phidot * r) *
-                        std::cos(delta) +
-                    (-phi * ydot + zdot + aw * phidot) * std::sin(delta)) /
+            xi_y = ((-v * psia * (1 + a * cosSE * k) + phi * zdot + ydot + phidot * r) * cosDelta +
+                    (-phi * ydot + zdot + aw * phidot) * sinDelta) /
                    v;
-            xi_s =
-                (-(Omega0 + beta - psia * phidot) * std::sin(delta) + psidot * std::cos(delta)) / v;
+            xi_s = (-(Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) / v;
         } else {
             xi_x = (v + psia * ydot + r * (psia * phidot - (Omega0 + beta)) + aw * psidot -
-                    a * v * std::cos(phiSE) * k) /
+                    a * v * cosSE * k) /
                    v;
-            xi_y = ((-v * psia * (1 - a * std::cos(phiSE) * k) + phi * zdot + ydot + phidot * r) *
-                        std::cos(delta) -
-                    (-phi * ydot + zdot - aw * phidot) * std::sin(delta)) /
+            xi_y = ((-v * psia * (1 - a * cosSE * k) + phi * zdot + ydot + phidot * r) * cosDelta -
+                    (-phi * ydot + zdot - aw * phidot) * sinDelta) /
                    v;
-            xi_s =
-                ((Omega0 + beta - psia * phidot) * std::sin(delta) + psidot * std::cos(delta)) / v;
+            xi_s = ((Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) / v;
         }
 
         // SHE: Kalker linear creep force saturated by Shen-Hedrick-Elkins.
@@ -108,17 +110,17 @@ void ReferenceModel::findContactForces(const OperatingPoint& op, const StateVect
         // find_contact_forces: creep and normal forces resolved in the track frame.
         WheelContactOutput& o = out[static_cast<std::size_t>(2 * wheelset + side)];
         if (side == LEFT) {
-            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * std::cos(delta);
-            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta + phi);
-            o.Fz_N = cf.Fy_N * std::sin(delta + phi);
-            o.Ny_N = -N * std::sin(delta + phi);
-            o.Nz_N = N * std::cos(delta + phi) - cz * (zdot + aw * phidot);
+            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * cosDelta;
+            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * cosDeltaT;
+            o.Fz_N = cf.Fy_N * sinDeltaT;
+            o.Ny_N = -N * sinDeltaT;
+            o.Nz_N = N * cosDeltaT - cz * (zdot + aw * phidot);
         } else {
-            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * std::cos(delta);
-            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * std::cos(delta - phi);
-            o.Fz_N = -cf.Fy_N * std::sin(delta - phi);
-            o.Ny_N = N * std::sin(delta - phi);
-            o.Nz_N = N * std::cos(delta - phi) - cz * (zdot - aw * phidot);
+            o.Fx_N = cf.Fx_N - cf.Fy_N * psi * cosDelta;
+            o.Fy_N = cf.Fx_N * psi + cf.Fy_N * cosDeltaT;
+            o.Fz_N = -cf.Fy_N * sinDeltaT;
+            o.Ny_N = N * sinDeltaT;
+            o.Nz_N = N * cosDeltaT - cz * (zdot - aw * phidot);
         }
         o.N_N = N;
         o.xi_x = xi_x;
