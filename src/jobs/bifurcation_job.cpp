@@ -218,9 +218,8 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // the contact modes: its step-size control makes the flow too rough a function of its start
     // for Newton near the fold (measured, straight track: with erk the branch ends at 53.29 m/s,
     // scaled residual 3.7e-2, where bdf reaches the fold at 53.60). The workers integrate with
-    // CVODE BDF; the start cycle is simulated with the scenario's solver.
-    if (m.kind == "reference" && isExplicitSundialsSolver(shootingScenario.solver.name))
-        shootingScenario.solver.name = "bdf";
+    // CVODE BDF (smoothFlowSolver); the start cycle is simulated with the scenario's solver.
+    shootingScenario.solver = smoothFlowSolver(m.kind, shootingScenario.solver);
     // Simbody's integrators control a relative accuracy only: at the multibody default of 1e-6
     // the start orbit's Newton stalls at 130 m/s (scaled residual 3.5e-2, measured); the workers
     // integrate at 1e-8 at most.
@@ -233,13 +232,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // start amplitude for the Hopf branch) integrate at the scenario's tolerances, with BDF too
     // where the scenario's solver is the explicit one: the arclength steps depend on the scales,
     // and the branch from the Hopf point in the R = 2000 m case on its steps (measured: with the
-    // scales of erk recordings it takes 6 orbits to 48.63 m/s instead of 12 to 48.76).
-    Scenario recordingScenario = s;
-    if (m.kind == "reference" && isExplicitSundialsSolver(recordingScenario.solver.name))
-        recordingScenario.solver.name = "bdf";
-    ModelSetup recorder = buildModel(recordingScenario, o.modelOverride);
-    BogieModel& recModel = *recorder.model;
-    TimeIntegrator& recIntegrator = *recorder.integrator;
+    // scales of erk recordings it takes 6 orbits to 48.63 m/s instead of 12 to 48.76). On the
+    // job's own model, which the start cycle is done with.
+    std::unique_ptr<TimeIntegrator> recorder;
+    BogieModel& recModel = *m.model;
+    TimeIntegrator& recIntegrator = smoothFlowIntegrator(m, recorder);
     rep.json["shooting_integrator"] = setups.front().integrator->name();
     std::vector<std::unique_ptr<VehicleShooting>> shooting;
     for (auto& e : setups)

@@ -68,6 +68,18 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
     return info;
 }
 
+SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s) {
+    if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) s.name = "bdf";
+    return s;
+}
+
+TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder) {
+    const SolverSettings smooth = smoothFlowSolver(m.kind, m.solver);
+    if (smooth.name == m.solver.name) return *m.integrator;
+    holder = makeSundialsIntegrator(*m.model, smooth);
+    return *holder;
+}
+
 ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
     ModelSetup m;
     const ModelKind& kind = modelKind(modelOverride.empty() ? s.model : modelOverride);

@@ -126,18 +126,12 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         // 1/s: erk ends in a 12.7 Hz, 0.09 mm oscillation about 7.3 mm, where Newton does not
         // converge). BDF, whose steps grow while the motion settles, damps such a mode numerically
         // and comes to rest near the equilibrium, stable or not: the settling run of the reference
-        // model is BDF's, at the scenario's tolerances.
+        // model is BDF's, at the scenario's tolerances (smoothFlowIntegrator).
         std::unique_ptr<TimeIntegrator> settler;
-        TimeIntegrator* integrator = m.integrator.get();
-        if (m.kind == "reference" && isExplicitSundialsSolver(m.solver.name)) {
-            SolverSettings bdf = m.solver;
-            bdf.name = "bdf";
-            settler = makeSundialsIntegrator(*m.model, bdf);
-            integrator = settler.get();
-        }
+        TimeIntegrator& integrator = smoothFlowIntegrator(m, settler);
         TrajectoryRecorder rec;
         const SimulationResult r =
-            runSimulation(*m.model, *integrator, 0.0, y0, s.endTime_s, s.outputStep_s, &rec);
+            runSimulation(*m.model, integrator, 0.0, y0, s.endTime_s, s.outputStep_s, &rec);
         if (r.derailed) throw SolverError("the settling run derailed: " + r.derailmentMessage);
         if (r.solverFailed) throw SolverError("the settling run failed: " + r.solverMessage);
         p.settle_s = r.tEnd_s;

@@ -61,6 +61,17 @@ nlohmann::json solverJson(const ModelSetup& m);
 nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
                            const std::vector<std::string>& overrides);
 
+/// The solver for flows that must be smooth functions of their start state (the settling run that
+/// seeds Newton for an equilibrium, the bifurcation job's shooting flows and orbit recordings):
+/// `s` itself, except for the reference model's explicit solver (erk, the default), whose
+/// stability-limited step-size control makes them rough (README "The reference model"); then
+/// CVODE BDF at the same tolerances.
+SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s);
+
+/// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) a BDF
+/// integrator made into `holder`.
+TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder);
+
 /// @param modelOverride non-empty: use this model instead of the scenario's.
 /// @throws InputError for unknown names or bad files.
 ModelSetup buildModel(const Scenario& scenario, const std::string& modelOverride = "");
