@@ -53,7 +53,7 @@ bogie_library(bogie_models
   models/reference/reference_model.cpp
   models/sundials_integrator.cpp)
 target_link_libraries(bogie_models PUBLIC bogie_contact bogie_track
-  PRIVATE SUNDIALS::arkode_static SUNDIALS::cvode_static SUNDIALS::nvecserial_static
+  PRIVATE SUNDIALS::arkode_static SUNDIALS::cvodes_static SUNDIALS::nvecserial_static
     SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static)
 # SUNDIALS is linked statically and its symbols are kept out of every executable's dynamic symbol
 # table: Simbody's libSimTKmath bundles an older CPodes/N_Vector with the same N_V* names, and a
@@ -67,7 +67,7 @@ target_link_libraries(bogie_models PUBLIC bogie_contact bogie_track
 # link-only dependency of bogie_models too, after SUNDIALS: CMake then puts it after both.
 target_link_libraries(bogie_models INTERFACE "$<LINK_ONLY:SimTKsimbody>")
 target_link_options(bogie_models INTERFACE
-  "LINKER:--exclude-libs,libsundials_arkode.a:libsundials_cvode.a:libsundials_nvecserial.a:libsundials_sunlinsoldense.a:libsundials_sunmatrixdense.a")
+  "LINKER:--exclude-libs,libsundials_arkode.a:libsundials_cvodes.a:libsundials_nvecserial.a:libsundials_sunlinsoldense.a:libsundials_sunmatrixdense.a")
 
 # bogie_multibody: the Simbody model (the only library that includes Simbody; see
 # ../shared notes: -UNDEBUG via bogie_simbody).

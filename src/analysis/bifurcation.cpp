@@ -32,6 +32,13 @@ void VehicleShooting::flow(double v, const Eigen::VectorXd& y0, double T, Eigen:
     yT = m_integrator.advanceTo(T);
 }
 
+bool VehicleShooting::flowSensitivity(double v, const Eigen::VectorXd& y0, double T,
+                                      const Eigen::MatrixXd& V, Eigen::VectorXd& yT,
+                                      Eigen::MatrixXd& S) {
+    setSpeed(v);
+    return m_integrator.flowSensitivity(0.0, y0, T, V, yT, S);
+}
+
 void VehicleShooting::rhs(double v, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
     setSpeed(v);
     m_model.rhs(0.0, y, f);

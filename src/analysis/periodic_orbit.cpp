@@ -74,8 +74,12 @@ Vec restrict(const Vec& v, const std::vector<int>& mon) {
     return r;
 }
 
+// exact: the converged orbit's (its multipliers, its tangent): from the variational equations
+// where the settings and the problem allow; otherwise (Newton's chords, refreshed Jacobians) by
+// differences of flows, cheaper and as good for a chord (measured on the report's bogie: the
+// variational ones cost about twice the differences).
 Linearization linearize(const std::vector<ShootingProblem*>& workers, double p, const Vec& yFull,
-                        double T, const ContinuationSettings& s) {
+                        double T, const ContinuationSettings& s, bool exact = false) {
     const int n = static_cast<int>(yFull.size());
     const std::vector<int> mon = monitoredIndices(s, n);
     const int m = static_cast<int>(mon.size());
@@ -90,21 +94,63 @@ Linearization linearize(const std::vector<ShootingProblem*>& workers, double p, 
     const Vec phi = restrict(L.phiFull, mon);
     L.M.resize(m, m);
     L.phiP = Vec::Zero(m);
-    parallelFor(workers, m + 1, [&](ShootingProblem& w, int j) {
+    // Column j by forward differences of a flow from y0 + h e_j (projected).
+    auto differenced = [&](ShootingProblem& w, int j) {
         Vec yT(n);
-        if (j < m) {
+        Vec y = yBase;
+        const double h = s.fdRelative * s.scale[mon[static_cast<std::size_t>(j)]];
+        y[mon[static_cast<std::size_t>(j)]] += h;
+        w.project(p, y);
+        w.flow(p, y, T, yT);
+        L.M.col(j) = (restrict(yT, mon) - phi) / h;
+    };
+    auto parameterColumn = [&](ShootingProblem& w) {
+        Vec yT(n);
+        const double h = s.fdRelative * s.pScale;
+        Vec y = yFull;
+        w.project(p + h, y);
+        w.flow(p + h, y, T, yT);
+        L.phiP = (restrict(yT, mon) - phi) / h;
+    };
+    if (!s.variational || !exact) {
+        parallelFor(workers, m + 1, [&](ShootingProblem& w, int j) {
+            if (j < m)
+                differenced(w, j);
+            else
+                parameterColumn(w);
+        });
+        return L;
+    }
+    // The variational equations, the columns in one block per worker (d phi / dp the last task):
+    // start directions scale_j d project(y) / d y_j (the projection differenced alone: e_j
+    // scale_j when nothing is projected), S / scale_j the columns of M.
+    const int blocks = static_cast<int>(workers.size());
+    parallelFor(workers, blocks + 1, [&](ShootingProblem& w, int b) {
+        if (b == blocks) {
+            parameterColumn(w);
+            return;
+        }
+        std::vector<int> cols;
+        for (int j = b; j < m; j += blocks) cols.push_back(j);
+        if (cols.empty()) return;
+        Mat V(n, static_cast<int>(cols.size()));
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            const int st = mon[static_cast<std::size_t>(cols[c])];
+            const double h = s.fdRelative * s.scale[st];
             Vec y = yBase;
-            const double h = s.fdRelative * s.scale[mon[static_cast<std::size_t>(j)]];
-            y[mon[static_cast<std::size_t>(j)]] += h;
+            y[st] += h;
             w.project(p, y);
-            w.flow(p, y, T, yT);
-            L.M.col(j) = (restrict(yT, mon) - phi) / h;
+            V.col(static_cast<int>(c)) = (y - yBase) * (s.scale[st] / h);
+        }
+        Vec yT(n);
+        Mat S;
+        if (w.flowSensitivity(p, yBase, T, V, yT, S)) {
+            for (std::size_t c = 0; c < cols.size(); ++c) {
+                const int st = mon[static_cast<std::size_t>(cols[c])];
+                L.M.col(cols[c]) = restrict(S.col(static_cast<int>(c)), mon) / s.scale[st];
+            }
         } else {
-            const double h = s.fdRelative * s.pScale;
-            Vec y = yFull;
-            w.project(p + h, y);
-            w.flow(p + h, y, T, yT);
-            L.phiP = (restrict(yT, mon) - phi) / h;
+            for (int j : cols) differenced(w, j);
         }
     });
     return L;
@@ -166,40 +212,51 @@ Vec expand(const Vec& z, const Vec& yFull, const std::vector<int>& mon) {
     return y;
 }
 
-// Fills the orbit's multipliers, stability, residual and tangent from L at (z, yFull).
-OrbitPoint finish(const Vec& z, const Vec& yFull, const Linearization& L, const Vec& tauPrev,
-                  const ContinuationSettings& s, int iterations) {
-    const int n = static_cast<int>(yFull.size());
-    const std::vector<int> mon = monitoredIndices(s, n);
+// The orbit's Floquet multipliers, stability and trivial multiplier from L (the monitored states
+// of s).
+void setMultipliers(OrbitPoint& o, const Linearization& L, const ContinuationSettings& s) {
+    const std::vector<int> mon = monitoredIndices(s, static_cast<int>(o.y0.size()));
     const int m = static_cast<int>(mon.size());
-    OrbitPoint o;
-    o.y0 = expand(z, yFull, mon);
-    o.period_s = z[m];
-    o.p = z[m + 1];
-    o.iterations = iterations;
-    o.residual = 0;
-    for (int j : mon)
-        if (!isNeutral(s, j))
-            o.residual = std::max(o.residual, std::abs(L.phiFull[j] - o.y0[j]) / s.scale[j]);
-    // Multipliers: the one closest to 1 is the trivial one.
+    // Multipliers: the eigenvalues of the Poincare map's Jacobian on the section y[k] = c,
+    // D = (I - f e_k^T / f_k) M on the section's coordinates (all but k): a perturbation returns
+    // to the section a time -dy_k(T) / f_k early or late, which removes the direction along the
+    // flow. M's own eigenvalue nearest 1 (the trivial multiplier) is kept as a measure of M's
+    // error only: taken as "the one nearest 1", it is confused with a real multiplier near 1
+    // (tests/stability/test_periodic_orbit.cpp, AMultiplierNearOneIsNotTakenForTheTrivialOne).
+    const int kRow = sectionRow(mon, s.sectionIndex);
+    const int r = m - 1;
+    std::vector<int> onSection;  // rows of M on the section
+    for (int j = 0; j < m; ++j)
+        if (j != kRow) onSection.push_back(j);
+    Mat D(r, r);
+    for (int a = 0; a < r; ++a)
+        for (int b = 0; b < r; ++b) {
+            const int i = onSection[static_cast<std::size_t>(a)];
+            const int j = onSection[static_cast<std::size_t>(b)];
+            D(a, b) = L.M(i, j) - L.f[i] * L.M(kRow, j) / L.f[kRow];
+        }
+    {
+        Eigen::EigenSolver<Mat> full(L.M, false);
+        const Eigen::VectorXcd muM = full.eigenvalues();
+        int trivial = 0;
+        for (int j = 1; j < m; ++j)
+            if (std::abs(muM[j] - 1.0) < std::abs(muM[trivial] - 1.0)) trivial = j;
+        o.trivial = m > 0 ? muM[trivial] : std::complex<double>(1.0, 0.0);
+    }
     const bool withNeutral = !s.neutral.empty();
-    Eigen::EigenSolver<Mat> es(L.M, withNeutral);
+    Eigen::EigenSolver<Mat> es(D, withNeutral);
     Eigen::VectorXcd mu = es.eigenvalues();
-    int trivial = 0;
-    for (int j = 1; j < m; ++j)
-        if (std::abs(mu[j] - 1.0) < std::abs(mu[trivial] - 1.0)) trivial = j;
-    o.trivial = mu[trivial];
     std::vector<std::pair<std::complex<double>, bool>> rest;
-    for (int j = 0; j < m; ++j) {
-        if (j == trivial) continue;
+    for (int j = 0; j < r; ++j) {
         bool neutral = false;
         if (withNeutral) {
             double inside = 0, all = 0;
-            for (int i = 0; i < m; ++i) {
-                const int st = mon[static_cast<std::size_t>(i)];
+            for (int a = 0; a < r; ++a) {
+                const int st =
+                    mon[static_cast<std::size_t>(onSection[static_cast<std::size_t>(a)])];
                 const double sc =
                     s.neutralShareScale.size() ? s.neutralShareScale[st] : s.scale[st];
-                const double w = std::norm(es.eigenvectors()(i, j)) / (sc * sc);
+                const double w = std::norm(es.eigenvectors()(a, j)) / (sc * sc);
                 all += w;
                 if (s.neutral[static_cast<std::size_t>(st)]) inside += w;
             }
@@ -218,6 +275,24 @@ OrbitPoint finish(const Vec& z, const Vec& yFull, const Linearization& L, const 
             o.maxAbsMultiplier = std::max(o.maxAbsMultiplier, std::abs(rest[j].first));
     }
     o.stable = o.maxAbsMultiplier < 1.0;
+}
+
+// Fills the orbit's multipliers, stability, residual and tangent from L at (z, yFull).
+OrbitPoint finish(const Vec& z, const Vec& yFull, const Linearization& L, const Vec& tauPrev,
+                  const ContinuationSettings& s, int iterations) {
+    const int n = static_cast<int>(yFull.size());
+    const std::vector<int> mon = monitoredIndices(s, n);
+    const int m = static_cast<int>(mon.size());
+    OrbitPoint o;
+    o.y0 = expand(z, yFull, mon);
+    o.period_s = z[m];
+    o.p = z[m + 1];
+    o.iterations = iterations;
+    o.residual = 0;
+    for (int j : mon)
+        if (!isNeutral(s, j))
+            o.residual = std::max(o.residual, std::abs(L.phiFull[j] - o.y0[j]) / s.scale[j]);
+    setMultipliers(o, L, s);
     // Tangent: null vector of the orbit rows, normalised in W, oriented along tauPrev.
     const Vec W = weights(s, mon);
     Mat A(m + 2, m + 2);
@@ -334,7 +409,7 @@ Corrected correct(const std::vector<ShootingProblem*>& workers, const Vec& zPred
             if (step < s.newtonTolerance || (it >= 2 && residual < s.residualTolerance)) {
                 yFull = expand(z, yFull, mon);
                 workers.front()->project(z[m + 1], yFull);
-                c.L = linearize(workers, z[m + 1], yFull, z[m], s);
+                c.L = linearize(workers, z[m + 1], yFull, z[m], s, true);
                 c.orbit = finish(z, yFull, c.L, tau, s, it);
                 c.ok = true;
                 return c;
@@ -358,7 +433,7 @@ Corrected correct(const std::vector<ShootingProblem*>& workers, const Vec& zPred
 }
 
 struct Counts {
-    int realNegative = 0, complexPairs = 0;
+    int realNegative = 0, realPositive = 0, complexPairs = 0;
 };
 
 Counts outside(const OrbitPoint& o) {
@@ -367,7 +442,10 @@ Counts outside(const OrbitPoint& o) {
         const auto mu = o.multipliers[j];
         if (std::abs(mu) <= 1.0 || o.neutralMultiplier[static_cast<std::size_t>(j)]) continue;
         if (std::abs(mu.imag()) < 1e-9 * std::abs(mu) + 1e-12) {
-            if (mu.real() < 0) c.realNegative++;
+            if (mu.real() < 0)
+                c.realNegative++;
+            else
+                c.realPositive++;
         } else if (mu.imag() > 0) {
             c.complexPairs++;
         }
@@ -423,14 +501,14 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
     const std::vector<int> mon = monitoredIndices(s, static_cast<int>(start.y0.size()));
     res.points.push_back(start);
     if (s.onPoint) {
-        const std::string why = s.onPoint(start);
+        const std::string why = s.onPoint(res.points.back());
         if (!why.empty()) {
             res.stopReason = why;
             return res;
         }
     }
-    OrbitPoint cur = start;
-    OrbitPoint extreme = start;
+    OrbitPoint cur = res.points.back();
+    OrbitPoint extreme = cur;
     const double direction = tangentP(start) > 0 ? 1.0 : -1.0;  // p's sense before the fold
     Linearization Lcur = linearize(workers, cur.p, cur.y0, cur.period_s, s);
     double ds = s.ds;
@@ -462,6 +540,32 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
         // steps. Over a step of dsCorner or less it is a corner of the branch (a piecewise smooth
         // flow: the orbit starts to touch a kink of the contact table) and is taken.
         const bool corner = c.ok && cosAngle < 0.7 && dsEff <= s.dsCorner;
+        // The stability changing with a jump of the largest multiplier over a long step is a
+        // jump to another branch too, or a loss of stability to be located (the report's bogie at
+        // 92 m/s: two cycles 0.1 mm apart, |mu| 0.98 and 2.06; a step of 5 m/s from 97 m/s landed
+        // on the unstable one).
+        if (c.ok && dsEff > s.dsCorner && c.orbit.stable != cur.stable &&
+            std::abs(c.orbit.maxAbsMultiplier - cur.maxAbsMultiplier) > s.maxMultiplierJump) {
+            c.ok = false;
+            c.message = "the largest multiplier jumps from " + fmt("%.3f", cur.maxAbsMultiplier) +
+                        " to " + fmt("%.3f", c.orbit.maxAbsMultiplier) + " at " +
+                        fmt("%.3f", c.orbit.p) + ": another branch";
+        }
+        // A corrector that lands far from its predicted point (more than maxCorrection of the
+        // step, in the arclength norm) over a long step has likely left for a neighbouring branch
+        // (the report's bogie near its fold: from 54.18 m/s, 8.39 mm, one step landed on a cycle
+        // 0.1 mm smaller that turns 0.6 m/s lower).
+        if (c.ok && dsEff > s.dsCorner) {
+            const Vec dz = pack(c.orbit, mon) - zPred;
+            const double moved =
+                std::sqrt((dz.array() * dz.array() * weights(s, mon).array()).sum());
+            if (moved > s.maxCorrection * dsEff) {
+                c.ok = false;
+                c.message = "the corrector moved " + fmt("%.2f", moved / dsEff) +
+                            " steps from the predicted point at " + fmt("%.3f", c.orbit.p) +
+                            ": another branch";
+            }
+        }
         if (c.ok && s.reject) {
             const std::string why = s.reject(cur, c.orbit);
             if (!why.empty()) {
@@ -531,6 +635,21 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
             res.events.push_back({"period-doubling", next.p, cur.p,
                                   "a real multiplier crosses -1 between " + fmt("%.3f", cur.p) +
                                       " and " + fmt("%.3f", next.p)});
+        }
+        // A real multiplier through +1 where p keeps its sense (no fold between): a branch
+        // point, where another branch of cycles crosses this one (a symmetric vehicle: the
+        // symmetry-breaking pitchfork, the asymmetric cycles on the side where the symmetric one
+        // is unstable).
+        const bool turned = res.points.size() >= 2 &&
+                            (next.p - cur.p) * (cur.p - res.points[res.points.size() - 2].p) <= 0;
+        if (before.realPositive != after.realPositive && tangentP(cur) * tangentP(next) > 0 &&
+            !turned && !next.corner) {
+            res.events.push_back({"branch-point", next.p, cur.p,
+                                  "a real multiplier crosses +1 between " + fmt("%.3f", cur.p) +
+                                      " and " + fmt("%.3f", next.p) +
+                                      " without a fold: a branch point of cycles (symmetry-"
+                                      "breaking pitchfork or transcritical); the other branch is "
+                                      "not followed"});
         }
         if (before.complexPairs != after.complexPairs) {
             res.events.push_back({"torus", next.p, cur.p,

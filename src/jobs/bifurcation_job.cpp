@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -143,7 +145,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     for (int i : ampCoords) cols.push_back(layout.name(i) + "_amplitude_" + layout[i].unit);
     const int stableCol = static_cast<int>(cols.size()) + 1;  // gnuplot's 1-based column
     for (const char* c : {"stable", "max_abs_multiplier", "max_real_part_per_s", "newton_residual",
-                          "newton_iterations", "corner", "orbit"})
+                          "newton_iterations", "corner", "orbit", "trivial_multiplier_error"})
         cols.push_back(c);
     CsvWriter branches(dir + "/branches.csv", cols, 10);
     const double nan = std::nan("");
@@ -157,7 +159,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         std::vector<double> row{e.speed_mps, nan, 0.0};
         for (std::size_t k = 0; k < ampCoords.size(); ++k) row.push_back(0.0);
         row.insert(row.end(), {stable ? 1.0 : 0.0, nan, maxRe, e.equilibrium.residualNorm,
-                               static_cast<double>(e.equilibrium.iterations), 0.0, -1.0});
+                               static_cast<double>(e.equilibrium.iterations), 0.0, -1.0, nan});
         branches.addRow({"equilibrium"}, row);
     }
     branches.flush();
@@ -388,7 +390,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         row.insert(row.end(), amps.begin(), amps.end());
         row.insert(row.end(), {op.stable ? 1.0 : 0.0, op.maxAbsMultiplier, nan, op.residual,
                                static_cast<double>(op.iterations), op.corner ? 1.0 : 0.0,
-                               static_cast<double>(orbitIndex)});
+                               static_cast<double>(orbitIndex), std::abs(op.trivial - 1.0)});
         branches.addRow({branchName}, row);
         branches.flush();
         for (int k = 0; k < op.multipliers.size(); ++k) {
@@ -560,6 +562,42 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
         return SolverError("bifurcation: " + rep.stopReason);
     };
+    // The orbit through the settled state. A settled simulation ends on an attractor, whose
+    // orbit is stable; an unstable one means the run was still lingering near an unstable cycle
+    // (measured on the report's bogie at 130 m/s: after 10 s q1 swings 5.03 mm near the
+    // symmetric cycle, multiplier 1.16, and reaches the attractor, 5.16 mm, by 19 s). Then the
+    // run goes on by settle_s and the orbit is solved again, up to kSettleRetries times.
+    constexpr int kSettleRetries = 3;
+    auto solveStart = [&](const ContinuationSettings& settings, double v) {
+        OperatingPoint at = base;
+        at.speed_mps = v;
+        for (int attempt = 0;; ++attempt) {
+            OrbitPoint o0;
+            try {
+                o0 = solveOrbit(workers, v, sc.y0, sc.period_s, settings, -1.0);
+            } catch (const SolverError& e) {
+                throw startFailure(e.what(), v);
+            }
+            if (o0.stable || attempt == kSettleRetries) {
+                rep.json["start_settle_retries"] = attempt;
+                if (!o0.stable)
+                    say("the start orbit is still unstable (|mu| " +
+                        fmt("%.4f", o0.maxAbsMultiplier) + ") after " + std::to_string(attempt) +
+                        " more settling runs: continuing from it");
+                return o0;
+            }
+            say("the orbit through the settled state is unstable (|mu| " +
+                fmt("%.4f", o0.maxAbsMultiplier) +
+                "): the run was near an unstable cycle, not on the attractor; settling " +
+                fmt("%.1f", settle) + " s more ...");
+            StartCycle more = findStartCycle(*m.model, *m.integrator, at, sc.y0, settle, section,
+                                             sectionValue, detector.threshold_m);
+            if (!more.found) throw startFailure("settling further: " + more.message, v);
+            sc = more;
+            say("cycle found: period " + fmt("%.4f", sc.period_s) + " s, " + layout.name(lat) +
+                " +-" + fmt("%.3f", sc.amplitude_m * 1e3) + " mm");
+        }
+    };
     // The unstable branch from the Hopf point (subcritical case, a full run: not with
     // --stop-at-fold): the small cycle along the critical eigenvector (a fifth of the fold's
     // amplitude of the leading wheelset's lateral, at the phase where it crosses the section
@@ -643,13 +681,89 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         branchName = "cycle-quasi-static";
         say("phase A: the branch with the undamped modes quasi-static, from " + fmt("%.2f", from) +
             " m/s to its fold (" + std::to_string(o.threads) + " threads) ...");
-        OrbitPoint a0;
-        try {
-            a0 = solveOrbit(workers, from, sc.y0, sc.period_s, ca, -1.0);
-        } catch (const SolverError& e) {
-            throw startFailure(e.what(), from);
+        // Where the followed cycle loses stability without a fold (a real multiplier leaves the
+        // unit circle while the speed still falls: a branch point, or a grazing of the flange or
+        // a kink of the table, where a multiplier jumps), the attractor a falling speed follows
+        // jumps to another cycle: found by simulation kJumpBelow_mps lower from the last stable
+        // orbit, and followed from there (up to kMaxJumps times). Measured on the report's
+        // bogie: the cycle from 130 m/s loses stability at 93.3 m/s (|mu| 0.98 -> 1.16 -> 5.7
+        // within 0.3 m/s, q1 7.36 mm) and the motion settles on a cycle of 7.27 mm, the one that
+        // goes on to the fold.
+        constexpr double kJumpBelow_mps = 0.5;
+        constexpr int kMaxJumps = 4;
+        const std::string lossPrefix = "the cycle loses stability without a fold";
+        OrbitPoint previous;
+        bool havePrevious = false;
+        bool detectLoss = false;  // on the attractor's branch only (not from the Hopf point)
+        StartCycle jumpTo;        // the cycle the motion settles on after a loss
+        double jumpSpeed = 0;
+        const auto recordPoint = ca.onPoint;
+        ca.onPoint = [&](const OrbitPoint& op) -> std::string {
+            std::string why = recordPoint(op);
+            const OrbitPoint before = previous;
+            const bool had = havePrevious;
+            previous = op;
+            havePrevious = true;
+            if (!detectLoss || !why.empty() || !had || !before.stable || op.stable ||
+                !(op.p < before.p))
+                return why;
+            std::complex<double> lead = 0;
+            for (int k = 0; k < op.multipliers.size(); ++k)
+                if (!op.neutralMultiplier[static_cast<std::size_t>(k)]) {
+                    lead = op.multipliers[k];
+                    break;
+                }
+            if (std::abs(lead.imag()) > 1e-9 * std::abs(lead)) return why;  // a torus: stays
+            const std::string loss = lossPrefix + " at " + fmt("%.3f", op.p) + " m/s (|mu| " +
+                                     fmt("%.4f", std::abs(lead)) + ", real; stable at " +
+                                     fmt("%.3f", before.p) + " m/s)";
+            jumpSpeed = op.p - kJumpBelow_mps;
+            say(loss + ": settling at " + fmt("%.2f", jumpSpeed) +
+                " m/s from the last stable orbit ...");
+            OperatingPoint at = base;
+            at.speed_mps = jumpSpeed;
+            jumpTo = findStartCycle(*m.model, *m.integrator, at, before.y0, settle, section,
+                                    sectionValue, detector.threshold_m);
+            if (!jumpTo.found) {
+                // No other attractor below (the motion decays: measured at the fold of the
+                // report's bogie with contact damping, where the stability changes 0.01 m/s
+                // before the branch turns): the branch is followed on, through its fold.
+                say("  no cycle there (" + jumpTo.message + "): the branch goes on");
+                return why;
+            }
+            return loss;
+        };
+        ContinuationResult ra;
+        OrbitPoint a0 = solveStart(ca, from);
+        detectLoss = true;
+        for (int jump = 0;; ++jump) {
+            havePrevious = false;
+            const ContinuationResult part = continueOrbit(workers, a0, ca);
+            const std::vector<OrbitPoint> before = ra.points;
+            ContinuationResult merged = part;
+            merged.points = before;
+            merged.points.insert(merged.points.end(), part.points.begin(), part.points.end());
+            merged.events = ra.events;
+            merged.events.insert(merged.events.end(), part.events.begin(), part.events.end());
+            ra = merged;
+            if (part.stopReason.rfind(lossPrefix, 0) != 0 || part.points.size() < 2) break;
+            if (jump == kMaxJumps) {
+                ra.stopReason =
+                    part.stopReason + "; no more jumps (" + std::to_string(kMaxJumps) + " done)";
+                break;
+            }
+            const double v = jumpSpeed;
+            sc = jumpTo;
+            say("the attractor jumps: at " + fmt("%.2f", v) +
+                " m/s the motion settles on a cycle of " + layout.name(lat) + " +-" +
+                fmt("%.3f", sc.amplitude_m * 1e3) + " mm");
+            ra.events.push_back({"jump", v, part.points.back().p,
+                                 part.stopReason + "; the motion settles at " + fmt("%.2f", v) +
+                                     " m/s on a cycle of " + layout.name(lat) + " +-" +
+                                     fmt("%.3f", sc.amplitude_m * 1e3) + " mm"});
+            a0 = solveStart(ca, v);
         }
-        const ContinuationResult ra = continueOrbit(workers, a0, ca);
+        detectLoss = false;
         for (auto& w : shooting) w->setSlaved({});
         rep.json["quasi_static"] = {{"fold_found", ra.foldFound},
                                     {"fold_speed_mps", ra.foldP},
@@ -687,10 +801,14 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         branchName = "cycle";
     }
     OrbitPoint start;
-    try {
-        start = solveOrbit(workers, startSpeed, startY, startT, cs, -1.0);
-    } catch (const SolverError& e) {
-        throw startFailure(e.what(), startSpeed);
+    if (phaseA) {
+        try {
+            start = solveOrbit(workers, startSpeed, startY, startT, cs, -1.0);
+        } catch (const SolverError& e) {
+            throw startFailure(e.what(), startSpeed);
+        }
+    } else {
+        start = solveStart(cs, from);
     }
     say((phaseA ? "phase B: the full model from " : "continuation from ") +
         fmt("%.2f", startSpeed) + " m/s (" + std::to_string(o.threads) + " threads) ...");

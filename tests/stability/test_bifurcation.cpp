@@ -9,7 +9,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "bogie/analysis/nonlinear_critical.h"
 #include "bogie/common/errors.h"
@@ -210,6 +212,57 @@ TEST(Bifurcation, StraightTrackShortVariant) {
         SCOPED_TRACE("equilibrium branch");
         checkEquilibriumBranch(d);
     }
+}
+
+// The start of the continuation is the attractor a simulation settles on. At 130 m/s the
+// scenario's 10 s end near an unstable cycle (q1 5.03 mm, its orbit's largest multiplier 1.16,
+// measured), which a longer run leaves for the attractor (5.16 mm from 19 s on): the job finds
+// the first orbit unstable, settles 10 s more and starts from the stable one. Checked against a
+// 40 s simulation's amplitude: within 0.5 % (the attractor's amplitude holds to 0.1 % from 20 s
+// on; the unstable cycle's is 3 % smaller).
+TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
+    bogie::test::TempDir dir;
+    const Scenario s = loadScenario(kStraight);
+    ModelSetup m = buildModel(s);
+    BifurcationOptions o;
+    o.fromSpeed_mps = 130;
+    o.toSpeed_mps = 127;
+    o.stopAtFold = true;
+    o.plots = false;
+    const BifurcationReport r = bifurcationDiagram(m, s, dir.path(), o);
+    EXPECT_EQ(r.json.value("start_settle_retries", -1), 1);
+    const auto lines = bogie::test::readLines(dir.path() + "/branches.csv");
+    ASSERT_GT(lines.size(), 2u);
+    auto fields = [](const std::string& l) {
+        std::vector<std::string> f;
+        std::stringstream ss(l);
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        return f;
+    };
+    const std::vector<std::string> head = fields(lines.front());
+    auto column = [&](const std::string& name) {
+        const auto it = std::find(head.begin(), head.end(), name);
+        return static_cast<std::size_t>(it - head.begin());
+    };
+    const std::size_t stable = column("stable"), q1 = column("q1_amplitude_m");
+    ASSERT_LT(q1, head.size());
+    ASSERT_LT(stable, head.size());
+    std::vector<std::string> first;
+    for (const auto& l : lines)
+        if (l.rfind("cycle-quasi-static,", 0) == 0) {
+            first = fields(l);
+            break;
+        }
+    ASSERT_GT(first.size(), std::max(stable, q1));
+    EXPECT_EQ(first[stable], "1");
+    // the attractor by simulation: 40 s from the scenario's start
+    ModelSetup sim = buildModel(s);
+    TrajectoryRecorder rec;
+    const SimulationResult run = runSimulation(
+        *sim.model, *sim.integrator, 0.0, initialState(s, sim.model->layout()), 40.0, 1e-3, &rec);
+    ASSERT_FALSE(run.derailed || run.solverFailed);
+    const double attractor = huntingAmplitude(rec, 1.0, {sim.model->layout().find("q1")});
+    EXPECT_NEAR(std::stod(first[q1]), attractor, 0.005 * attractor);
 }
 
 TEST(BifurcationCli, NoCycleAtTheStartSpeedIsASolverFailure) {

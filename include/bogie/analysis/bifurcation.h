@@ -29,6 +29,11 @@ class VehicleShooting : public ShootingProblem {
     void flow(double speed_mps, const Eigen::VectorXd& y0, double T_s,
               Eigen::VectorXd& yT) override;
     void rhs(double speed_mps, const Eigen::VectorXd& y, Eigen::VectorXd& f) override;
+    /// The integrator's variational equations (TimeIntegrator::flowSensitivity; the reference
+    /// model's BDF: CVODES), false where it has none (Simbody's, the explicit ones).
+    bool flowSensitivity(double speed_mps, const Eigen::VectorXd& y0, double T_s,
+                         const Eigen::MatrixXd& V, Eigen::VectorXd& yT,
+                         Eigen::MatrixXd& S) override;
     /// Puts the slaved coordinates on their quasi-static slow manifold (see setSlaved).
     void project(double speed_mps, Eigen::VectorXd& y) override;
     /// Coordinates (position states) of modes without damping of their own: project() sets their

@@ -20,18 +20,24 @@
 /// the others are set from them by the problem's project() before every flow, difference columns
 /// included (bifurcation.h: a vehicle's undamped contact modes on their quasi-static manifold). The
 /// equations, the Jacobian, the multipliers and the arclength are then those of the monitored
-/// states (m of them) in place of n. Jacobian: the monodromy matrix M = d phi / d y0 by forward
-/// differences of n flows (step fdRelative x scale_j), d phi / dT = f(phi(y0, T)), d phi / dp by
-/// one more flow: n + 2 integrations of one period, spread over the problem's workers (threads)
-/// when it has several. Forward differences of an adaptive integrator carry its error / step: with
-/// rtol 1e-8 and the default fdRelative 1e-4, about 1e-4 relative in M, enough for Newton and for
-/// |mu| - 1 away from 1e-3. The corrector is a chord Newton with the Jacobian of the last converged
-/// point (refreshed at the iterate when it stalls); every converged point gets its own Jacobian,
-/// which gives its multipliers and its tangent (the null vector of the first n + 1 rows).
+/// states (m of them) in place of n. Jacobian: the monodromy matrix M = d phi / d y0,
+/// d phi / dT = f(phi(y0, T)), d phi / dp by one more flow. At a converged orbit (its multipliers,
+/// its tangent) M comes from the problem's variational equations where it has them
+/// (flowSensitivity: CVODES forward sensitivities for a vehicle integrated by BDF), its columns
+/// split over the problem's workers (threads); Newton's chords and refreshed Jacobians, and
+/// problems without them, difference m flows (step fdRelative x scale_j). Differences of an
+/// adaptive integrator carry its error / step: measured on the report's bogie at 127-130 m/s,
+/// the largest multiplier scatters by 2 % from point to point (1.145, 1.161, 1.182) where the
+/// variational equations give 1.158, 1.158, 1.163. The corrector is a chord Newton with the
+/// Jacobian of the last converged point (refreshed at the iterate when it stalls).
 ///
-/// Floquet multipliers: the eigenvalues of M. The one closest to 1 is the trivial multiplier (the
-/// direction along the flow) and is set aside; the orbit is stable when every other one has
-/// |mu| < 1, those of neutral modes (ContinuationSettings::neutral) aside.
+/// Floquet multipliers: the eigenvalues of the Poincare map's Jacobian on the section,
+/// D = (I - f e_k^T / f_k) M restricted to the section's coordinates (all states but k; f =
+/// f(phi)): the m - 1 non-trivial multipliers, the trivial one (1, along the flow) removed exactly
+/// rather than guessed as M's eigenvalue nearest 1 (an error of M along the flow then reads as a
+/// spurious multiplier near 1). M's eigenvalue nearest 1 is kept (OrbitPoint::trivial) as a measure
+/// of M's error. The orbit is stable when every multiplier has |mu| < 1, those of neutral modes
+/// (ContinuationSettings::neutral) aside.
 ///
 /// Fold (saddle-node of cycles): the extreme p along the branch, declared once the branch has come
 /// back from it by foldConfirm (so a fold is found only by following the branch past it). The
@@ -40,8 +46,10 @@
 /// the points within foldConfirm of the extreme is reported with it (foldScatter). If every
 /// step beyond the extreme fails down to dsMin (and the extreme lies foldConfirm or more from the
 /// start), the end of the branch is reported as its fold (foldAtEnd).
-/// Period doubling / torus (Neimark-Sacker): the count of multipliers outside the unit circle that
-/// are real and negative / complex changes between two points; reported between them.
+/// Period doubling / torus (Neimark-Sacker) / branch point: the count of multipliers outside the
+/// unit circle that are real and negative / complex / real and positive (without a fold between
+/// the two points: p's sense along the tangent kept) changes between two points; reported between
+/// them. A branch point's other branch is not followed.
 
 #include <Eigen/Core>
 #include <complex>
@@ -61,6 +69,14 @@ class ShootingProblem {
     /// derailment): the corrector then takes a shorter step.
     virtual void flow(double p, const Eigen::VectorXd& y0, double T_s, Eigen::VectorXd& yT) = 0;
     virtual void rhs(double p, const Eigen::VectorXd& y, Eigen::VectorXd& f) = 0;
+    /// The flow yT and its sensitivity S = (d yT / d y0) V along the columns of V (n x k, in the
+    /// states' units) by the variational equations. False (nothing done) when the problem has
+    /// none: the monodromy is then differenced from flows. @throws as flow().
+    virtual bool flowSensitivity(double /*p*/, const Eigen::VectorXd& /*y0*/, double /*T_s*/,
+                                 const Eigen::MatrixXd& /*V*/, Eigen::VectorXd& /*yT*/,
+                                 Eigen::MatrixXd& /*S*/) {
+        return false;
+    }
     /// Sets the states that are not monitored (ContinuationSettings::monitored) from the
     /// monitored ones before every flow (e.g. onto a slow manifold). Default: leaves y alone.
     virtual void project(double /*p*/, Eigen::VectorXd& /*y*/) {}
@@ -73,18 +89,19 @@ struct OrbitPoint {
     Eigen::VectorXcd multipliers;  ///< non-trivial Floquet multipliers, by decreasing |mu|
     /// Per multiplier: its eigenvector lies mostly in the neutral states (settings.neutral).
     std::vector<bool> neutralMultiplier;
-    std::complex<double> trivial;  ///< the multiplier set aside (close to 1)
-    double maxAbsMultiplier = 0;   ///< largest |mu| of the non-trivial, non-neutral ones
-    bool stable = false;           ///< every non-trivial, non-neutral |mu| < 1
-    double residual = 0;           ///< max_j |phi_j - y0_j| / scale_j at the solution
-    int iterations = 0;            ///< Newton iterations of its corrector
-    double arclength = 0;          ///< s along the branch (the weighted norm above)
-    Eigen::VectorXd tangent;       ///< unit tangent (y0, T, p), oriented along the branch
-    bool corner = false;           ///< the tangent turned by more than 45 deg from the point before
+    /// M's eigenvalue nearest 1: 1 in theory, its distance from 1 a measure of M's error.
+    std::complex<double> trivial;
+    double maxAbsMultiplier = 0;  ///< largest |mu| of the non-trivial, non-neutral ones
+    bool stable = false;          ///< every non-trivial, non-neutral |mu| < 1
+    double residual = 0;          ///< max_j |phi_j - y0_j| / scale_j at the solution
+    int iterations = 0;           ///< Newton iterations of its corrector
+    double arclength = 0;         ///< s along the branch (the weighted norm above)
+    Eigen::VectorXd tangent;      ///< unit tangent (y0, T, p), oriented along the branch
+    bool corner = false;          ///< the tangent turned by more than 45 deg from the point before
 };
 
 struct BranchEvent {
-    std::string kind;  ///< "fold", "period-doubling", "torus"
+    std::string kind;  ///< "fold", "period-doubling", "torus", "branch-point"
     double p = 0;      ///< where (fold: located; the others: the later point)
     double pBefore = 0;
     std::string description;
@@ -115,6 +132,13 @@ struct ContinuationSettings {
     /// corner of the branch; longer ones are shortened (it may be a jump to another branch).
     double dsCorner = 2e-3;
     double dpMax = 5;  ///< largest change of p in one step
+    /// Steps longer than dsCorner that change the stability with a jump of the largest
+    /// |multiplier| of more than this are taken for a jump to another branch (or a loss of
+    /// stability to be located) and shortened, as a sharp turn of the tangent is.
+    double maxMultiplierJump = 0.25;
+    /// Steps longer than dsCorner whose corrector lands farther than this many step lengths from
+    /// the predicted point (arclength norm) are shortened too.
+    double maxCorrection = 0.5;
     double pMin = -std::numeric_limits<double>::infinity();
     double pMax = std::numeric_limits<double>::infinity();
     int maxPoints = 200;
@@ -129,6 +153,9 @@ struct ContinuationSettings {
     /// BOGIE_DEBUG_NEWTON prints every iteration on stderr.
     double maxNewtonStep = 0.05;
     double fdRelative = 1e-4;
+    /// The monodromy from the problem's variational equations (flowSensitivity) where it has
+    /// them; false: forward differences of flows (as problems without them always do).
+    bool variational = true;
     double foldConfirm = 0.2;  ///< [p units] how far back from its extreme the branch must come
     bool stopAtFold = false;
     /// Called with every accepted point: a non-empty return

@@ -51,6 +51,16 @@ class TimeIntegrator {
     /// @throws DerailmentError when the model derails, SolverError when the solver fails.
     virtual const StateVector& advanceTo(double tOut_s) = 0;
     virtual IntegratorStats stats() const = 0;
+    /// The flow from (t0, y0) to tOut and its sensitivity to the start along the columns of V
+    /// (n x k, in the states' units): S = (d y(tOut) / d y0) V, by the variational equations
+    /// integrated with the flow. False (and nothing done) when the integrator has none; the
+    /// caller then differences flows. Leaves the integrator at tOut as advanceTo does.
+    /// @throws DerailmentError, SolverError as advanceTo.
+    virtual bool flowSensitivity(double /*t0_s*/, const StateVector& /*y0*/, double /*tOut_s*/,
+                                 const Eigen::MatrixXd& /*V*/, StateVector& /*yT*/,
+                                 Eigen::MatrixXd& /*S*/) {
+        return false;
+    }
     /// Extra output columns (e.g. the multibody model's spin angles) at the last advanceTo().
     virtual std::vector<std::pair<std::string, double>> extraOutputs() const { return {}; }
 };
