@@ -676,7 +676,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         for (int j = 0; j < layout.size(); ++j)
             if (cs.neutral[static_cast<std::size_t>(j)])
                 ca.monitored[static_cast<std::size_t>(j)] = false;
-        ca.stopAtFold = o.exact || o.stopAtFold;
+        ca.stopAtFold = true;  // each fold is checked; the whole diagram goes on after the loop
         for (auto& w : shooting) w->setSlaved(neutralPositions);
         branchName = "cycle-quasi-static";
         say("phase A: the branch with the undamped modes quasi-static, from " + fmt("%.2f", from) +
@@ -695,10 +695,15 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         OrbitPoint previous;
         bool havePrevious = false;
         bool detectLoss = false;  // on the attractor's branch only (not from the Hopf point)
+        bool skipFirst = false;   // a branch resumed from a recorded point
         StartCycle jumpTo;        // the cycle the motion settles on after a loss
         double jumpSpeed = 0;
         const auto recordPoint = ca.onPoint;
         ca.onPoint = [&](const OrbitPoint& op) -> std::string {
+            if (skipFirst) {
+                skipFirst = false;
+                return {};
+            }
             std::string why = recordPoint(op);
             const OrbitPoint before = previous;
             const bool had = havePrevious;
@@ -746,24 +751,73 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
             merged.events = ra.events;
             merged.events.insert(merged.events.end(), part.events.begin(), part.events.end());
             ra = merged;
-            if (part.stopReason.rfind(lossPrefix, 0) != 0 || part.points.size() < 2) break;
+            const bool lost = part.stopReason.rfind(lossPrefix, 0) == 0 && part.points.size() >= 2;
+            std::string why = part.stopReason;
+            if (!lost && part.foldFound && jump < kMaxJumps) {
+                // A fold is where the attractor ends only if nothing hunts below it: measured
+                // on the report's bogie with contact damping, from 130 m/s the branch turned at a
+                // corner at 54.22 m/s while the cycles go on down to 53.61 m/s (from 55 m/s) and
+                // a ramp at -0.02 m/s per s collapses at 53.54.
+                jumpSpeed = part.foldP - kJumpBelow_mps;
+                say("checking the fold at " + fmt("%.3f", part.foldP) + " m/s: simulating at " +
+                    fmt("%.2f", jumpSpeed) + " m/s from its orbit ...");
+                OperatingPoint at = base;
+                at.speed_mps = jumpSpeed;
+                jumpTo = findStartCycle(*m.model, *m.integrator, at, part.foldOrbit.y0, settle,
+                                        section, sectionValue, detector.threshold_m);
+                rep.json["fold_check"] = {{"fold_speed_mps", part.foldP},
+                                          {"speed_mps", jumpSpeed},
+                                          {"hunting", jumpTo.found},
+                                          {"message", jumpTo.message}};
+                if (!jumpTo.found) {
+                    say("  the motion decays (" + jumpTo.message + "): the fold stands");
+                    break;
+                }
+                why = "the fold at " + fmt("%.3f", part.foldP) +
+                      " m/s is not where the attractor ends (a corner of the branch)";
+            } else if (!lost) {
+                break;
+            }
             if (jump == kMaxJumps) {
-                ra.stopReason =
-                    part.stopReason + "; no more jumps (" + std::to_string(kMaxJumps) + " done)";
+                ra.stopReason = why + "; no more jumps (" + std::to_string(kMaxJumps) + " done)";
                 break;
             }
             const double v = jumpSpeed;
+            const StartCycle kept = sc;
             sc = jumpTo;
             say("the attractor jumps: at " + fmt("%.2f", v) +
                 " m/s the motion settles on a cycle of " + layout.name(lat) + " +-" +
                 fmt("%.3f", sc.amplitude_m * 1e3) + " mm");
             ra.events.push_back({"jump", v, part.points.back().p,
-                                 part.stopReason + "; the motion settles at " + fmt("%.2f", v) +
+                                 why + "; the motion settles at " + fmt("%.2f", v) +
                                      " m/s on a cycle of " + layout.name(lat) + " +-" +
                                      fmt("%.3f", sc.amplitude_m * 1e3) + " mm"});
-            a0 = solveStart(ca, v);
+            try {
+                a0 = solveStart(ca, v);
+            } catch (const SolverError& e) {
+                if (lost) throw;
+                // the motion below the fold was still decaying, not on a cycle: the fold stands
+                say(std::string("  no orbit there (") + e.what() + "): the fold stands");
+                rep.failed = false;
+                rep.stopReason.clear();
+                sc = kept;
+                ra.events.pop_back();
+                break;
+            }
         }
         detectLoss = false;
+        if (!o.exact && !o.stopAtFold && ra.foldFound) {
+            // the whole diagram: on from the fold's branch past it (its last point recorded)
+            skipFirst = true;
+            ContinuationSettings past = ca;
+            past.stopAtFold = false;
+            const ContinuationResult rest = continueOrbit(workers, ra.points.back(), past);
+            ra.points.insert(ra.points.end(), rest.points.begin() + 1, rest.points.end());
+            for (const BranchEvent& e : rest.events)
+                if (e.kind != "fold") ra.events.push_back(e);
+            ra.stopReason = rest.stopReason;
+            ra.failed = rest.failed;
+        }
         for (auto& w : shooting) w->setSlaved({});
         rep.json["quasi_static"] = {{"fold_found", ra.foldFound},
                                     {"fold_speed_mps", ra.foldP},
