@@ -499,16 +499,17 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
                                  const OrbitPoint& start, const ContinuationSettings& s) {
     ContinuationResult res;
     const std::vector<int> mon = monitoredIndices(s, static_cast<int>(start.y0.size()));
+    const Vec W = weights(s, mon);  // of the arclength norm
     res.points.push_back(start);
     if (s.onPoint) {
-        const std::string why = s.onPoint(res.points.back());
+        const std::string why = s.onPoint(start);
         if (!why.empty()) {
             res.stopReason = why;
             return res;
         }
     }
-    OrbitPoint cur = res.points.back();
-    OrbitPoint extreme = cur;
+    OrbitPoint cur = start;
+    OrbitPoint extreme = start;
     const double direction = tangentP(start) > 0 ? 1.0 : -1.0;  // p's sense before the fold
     Linearization Lcur = linearize(workers, cur.p, cur.y0, cur.period_s, s);
     double ds = s.ds;
@@ -534,8 +535,7 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
             }
         }
         const double cosAngle =
-            c.ok ? (c.orbit.tangent.array() * cur.tangent.array() * weights(s, mon).array()).sum()
-                 : 0.0;
+            c.ok ? (c.orbit.tangent.array() * cur.tangent.array() * W.array()).sum() : 0.0;
         // A sharp turn of the tangent over a long step may be a jump to another branch: shorter
         // steps. Over a step of dsCorner or less it is a corner of the branch (a piecewise smooth
         // flow: the orbit starts to touch a kink of the contact table) and is taken.
@@ -557,8 +557,7 @@ ContinuationResult continueOrbit(const std::vector<ShootingProblem*>& workers,
         // 0.1 mm smaller that turns 0.6 m/s lower).
         if (c.ok && dsEff > s.dsCorner) {
             const Vec dz = pack(c.orbit, mon) - zPred;
-            const double moved =
-                std::sqrt((dz.array() * dz.array() * weights(s, mon).array()).sum());
+            const double moved = std::sqrt((dz.array() * dz.array() * W.array()).sum());
             if (moved > s.maxCorrection * dsEff) {
                 c.ok = false;
                 c.message = "the corrector moved " + fmt("%.2f", moved / dsEff) +

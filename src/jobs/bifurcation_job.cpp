@@ -562,6 +562,13 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
         return SolverError("bifurcation: " + rep.stopReason);
     };
+    // The cycle a run at speed v settles on from y (findStartCycle with the job's settings).
+    auto settleAt = [&](double v, const Eigen::VectorXd& y) {
+        OperatingPoint at = base;
+        at.speed_mps = v;
+        return findStartCycle(*m.model, *m.integrator, at, y, settle, section, sectionValue,
+                              detector.threshold_m);
+    };
     // The orbit through the settled state. A settled simulation ends on an attractor, whose
     // orbit is stable; an unstable one means the run was still lingering near an unstable cycle
     // (measured on the report's bogie at 130 m/s: after 10 s q1 swings 5.03 mm near the
@@ -569,8 +576,6 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // run goes on by settle_s and the orbit is solved again, up to kSettleRetries times.
     constexpr int kSettleRetries = 3;
     auto solveStart = [&](const ContinuationSettings& settings, double v) {
-        OperatingPoint at = base;
-        at.speed_mps = v;
         for (int attempt = 0;; ++attempt) {
             OrbitPoint o0;
             try {
@@ -590,8 +595,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                 fmt("%.4f", o0.maxAbsMultiplier) +
                 "): the run was near an unstable cycle, not on the attractor; settling " +
                 fmt("%.1f", settle) + " s more ...");
-            StartCycle more = findStartCycle(*m.model, *m.integrator, at, sc.y0, settle, section,
-                                             sectionValue, detector.threshold_m);
+            StartCycle more = settleAt(v, sc.y0);
             if (!more.found) throw startFailure("settling further: " + more.message, v);
             sc = more;
             say("cycle found: period " + fmt("%.4f", sc.period_s) + " s, " + layout.name(lat) +
@@ -725,10 +729,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
             jumpSpeed = op.p - kJumpBelow_mps;
             say(loss + ": settling at " + fmt("%.2f", jumpSpeed) +
                 " m/s from the last stable orbit ...");
-            OperatingPoint at = base;
-            at.speed_mps = jumpSpeed;
-            jumpTo = findStartCycle(*m.model, *m.integrator, at, before.y0, settle, section,
-                                    sectionValue, detector.threshold_m);
+            jumpTo = settleAt(jumpSpeed, before.y0);
             if (!jumpTo.found) {
                 // No other attractor below (the motion decays: measured at the fold of the
                 // report's bogie with contact damping, where the stability changes 0.01 m/s
@@ -761,10 +762,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                 jumpSpeed = part.foldP - kJumpBelow_mps;
                 say("checking the fold at " + fmt("%.3f", part.foldP) + " m/s: simulating at " +
                     fmt("%.2f", jumpSpeed) + " m/s from its orbit ...");
-                OperatingPoint at = base;
-                at.speed_mps = jumpSpeed;
-                jumpTo = findStartCycle(*m.model, *m.integrator, at, part.foldOrbit.y0, settle,
-                                        section, sectionValue, detector.threshold_m);
+                jumpTo = settleAt(jumpSpeed, part.foldOrbit.y0);
                 rep.json["fold_check"] = {{"fold_speed_mps", part.foldP},
                                           {"speed_mps", jumpSpeed},
                                           {"hunting", jumpTo.found},
