@@ -13,6 +13,7 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/jobs/compare.h"
+#include "bogie/scenario/scenario.h"
 #include "mb_support.h"
 #include "support/reductions.h"
 #include "support/temp_dir.h"
@@ -170,6 +171,40 @@ TEST(MultibodyContact, CPodesAgreesWithRungeKuttaMerson) {
     std::printf("CPodes against RK Merson, 2 s at 130 m/s: largest q1 difference %.3g um\n",
                 worst * 1e6);
     EXPECT_LT(worst, 1e-6);
+}
+
+// Outputs between the integrator's steps are interpolated (simbody_integrator.cpp: cubic Hermite
+// in Simbody's state between the step ends, from the states and their derivatives). On the
+// hunting cycle at 130 m/s (0.5 s from tests/data/hunting-130mps-state.csv, outputs every 1 ms,
+// steps of about 0.5 ms) the outputs of RK Merson at rtol 1e-6 stay within 1e-3 of q1's amplitude
+// of an rtol 1e-10 run (measured 1.5e-4: the integration error; a Hermite interpolant without
+// its end-slope term measured 2.9e-3, a linear one would be worse).
+TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccuracy) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(130));
+    const StateVector y0 =
+        readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv", mb.layout());
+    auto run = [&](double rtol) {
+        auto integ = makeSimbodyIntegrator(mb, solver("rk-merson", rtol));
+        auto r = simulate(mb, *integ, y0, 0.5, 1e-3);
+        EXPECT_FALSE(r->result.solverFailed || r->result.derailed);
+        return std::make_pair(std::move(r), integ->stats().steps);
+    };
+    const auto [loose, looseSteps] = run(1e-6);
+    const auto [tight, tightSteps] = run(1e-10);
+    ASSERT_EQ(loose->rec.t.size(), tight->rec.t.size());
+    const auto a = loose->rec.series(st::q1), b = tight->rec.series(st::q1);
+    double worst = 0, amplitude = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        worst = maxAbs(worst, a[i] - b[i]);
+        amplitude = maxAbs(amplitude, b[i]);
+    }
+    std::printf(
+        "outputs every 1 ms over %ld steps (rtol 1e-6): q1 within %.3g of its amplitude "
+        "(%.3f mm) of the rtol 1e-10 run (%ld steps)\n",
+        looseSteps, worst / amplitude, amplitude * 1e3, tightSteps);
+    EXPECT_GT(amplitude, 4e-3);  // on the cycle
+    EXPECT_LT(worst / amplitude, 1e-3);
 }
 
 // 130 m/s, from q1 = 1 mm: both models reach the hunting limit cycle; frequency over the last 2 s

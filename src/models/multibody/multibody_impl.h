@@ -58,11 +58,13 @@ struct SpringEl {
     SimTK::Vec3 d0{0};
     SimTK::Vec3 kSeries;  ///< Maxwell: series stiffness per component (0: plain damper)
     int firstZ = -1;      ///< index of its first damper-displacement z (Maxwell), else -1
+    int slot1 = -1, slot2 = -1, slotAxes = -1;  ///< its bodies' slots in its force element
 };
 struct TorsionEl {
     SimTK::MobilizedBody b1, b2;
     SimTK::Vec3 axis;
     double k = 0, c = 0;
+    int slot1 = -1, slot2 = -1;  ///< its bodies' slots in its force element
 };
 struct LoadEl {
     SimTK::MobilizedBody body;
@@ -70,14 +72,17 @@ struct LoadEl {
     double mass = 0;
     bool centrifugal = false;
     SimTK::MobilizedBody level;
+    int slot = -1, slotLevel = -1;  ///< its bodies' slots in its force element
 };
 struct ContactEl {
     SimTK::MobilizedBody wheelset, axleBox, track;
+    SimTK::Transform X_BT;  ///< the local track frame in the body `track` (see Impl::offsetOf)
     double r0 = 0;
     double x_m =
         0;  ///< x of its local track frame ahead of the bogie centre (where its rails are read)
     int index = 0;  ///< wheelset index in the layout (its wheels are 2 index, 2 index + 1)
     std::string name;
+    int slotWheelset = -1, slotAxleBox = -1, slotTrack = -1;  ///< slots in its force element
 };
 
 /// One coordinate of the model's state carried by one joint coordinate.
@@ -116,8 +121,11 @@ struct Impl {
     SimTK::State state;  ///< work state of rhs() and friends
     SimTK::MobilizedBody level;
     std::vector<SimTK::MobilizedBody> trackMobods;       ///< prescribed track-frame mobilizers
-    std::map<std::string, SimTK::MobilizedBody> bodyOf;  ///< by link name
-    std::map<std::string, JointRef> jointMobod;          ///< by joint name
+    std::map<std::string, SimTK::MobilizedBody> bodyOf;  ///< by link name: the body carrying it
+    /// Links that are a fixed frame of the body carrying them (straight track's local track
+    /// frames, translations of the centre's along x: no body of their own), by name: X_BF.
+    std::map<std::string, SimTK::Transform> offsetOf;
+    std::map<std::string, JointRef> jointMobod;  ///< by joint name
     std::vector<std::string> massive;
     std::vector<CoordMap> coords;
     std::vector<MaxwellState> maxwell;
@@ -129,6 +137,12 @@ struct Impl {
     /// (Re)builds the Simbody system for the model file (track topology by `curved`). Force and
     /// motion elements keep a pointer to `shared`, so an Impl must not move after build().
     void build(const mbfile::ModelFile& f);
+    /// Frame of link `link` in the body carrying it (bodyOf): identity unless it is in offsetOf.
+    /// Only translations are folded, so a link's axes are its body's.
+    SimTK::Transform frameIn(const std::string& link) const;
+    /// Heading of coordinate c's local track frame relative to the centre's (zero unless c is a
+    /// yaw measured from a frame ahead of or behind the centre).
+    RelativeHeading headingOf(const CoordMap& c, double t) const;
     /// Sets the work state from the model's state (and prescribes the track frames).
     void setState(double t, const StateVector& y, bool zeroSpinAngles);
     /// State derivatives from the work state realized through Acceleration.

@@ -180,6 +180,60 @@ class RollMotion : public Motion::Custom::Implementation {
 
 Vec3 toVec3(const mbfile::Vec3d& v) { return Vec3(v[0], v[1], v[2]); }
 
+// Poses and spatial velocities in ground of the bodies a force element acts on, read from the
+// state once per evaluation into slots. Every MobilizedBody query is a handle cast and a cache
+// lookup (Debian's Simbody 3.7, built without NDEBUG, casts handles with dynamic_cast): the
+// suspension made eight per spring and the contact ten per wheelset. Forces are added to the
+// body-force array directly (SpatialVec(torque, force) about each body's origin, in ground).
+class BodyKinematics {
+  public:
+    /// Slot of body b (the same slot for the same body).
+    int slot(const MobilizedBody& b) {
+        const MobilizedBodyIndex ix = b.getMobilizedBodyIndex();
+        for (std::size_t i = 0; i < m_bodies.size(); ++i)
+            if (m_ix[i] == ix) return static_cast<int>(i);
+        m_bodies.push_back(b);
+        m_ix.push_back(ix);
+        m_X.emplace_back();
+        m_V.emplace_back();
+        return static_cast<int>(m_bodies.size() - 1);
+    }
+    /// Reads every slot's pose (and its velocity if `velocities`) from s.
+    void read(const State& s, bool velocities) const {
+        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+            m_X[i] = m_bodies[i].getBodyTransform(s);
+            if (velocities) m_V[i] = m_bodies[i].getBodyVelocity(s);
+        }
+    }
+    const Transform& X_GB(int i) const { return m_X[static_cast<std::size_t>(i)]; }
+    const Rotation& R_GB(int i) const { return X_GB(i).R(); }
+    const Vec3& w_GB(int i) const { return m_V[static_cast<std::size_t>(i)][0]; }
+    /// Ground position of body point p_B.
+    Vec3 station(int i, const Vec3& p_B) const { return X_GB(i) * p_B; }
+    /// Ground velocity of body point p_B.
+    Vec3 stationVelocity(int i, const Vec3& p_B) const {
+        const SpatialVec& V = m_V[static_cast<std::size_t>(i)];
+        return V[1] + V[0] % (R_GB(i) * p_B);
+    }
+    /// The body point at ground point p_G.
+    Vec3 stationAt(int i, const Vec3& p_G) const { return ~X_GB(i) * p_G; }
+    /// Force F_G (ground axes) at body point p_B.
+    void applyForce(int i, const Vec3& p_B, const Vec3& F_G,
+                    Vector_<SpatialVec>& bodyForces) const {
+        bodyForces[m_ix[static_cast<std::size_t>(i)]] += SpatialVec((R_GB(i) * p_B) % F_G, F_G);
+    }
+    /// Torque T_G (ground axes).
+    void applyTorque(int i, const Vec3& T_G, Vector_<SpatialVec>& bodyForces) const {
+        bodyForces[m_ix[static_cast<std::size_t>(i)]][0] += T_G;
+    }
+
+  private:
+    std::vector<MobilizedBody> m_bodies;
+    std::vector<MobilizedBodyIndex> m_ix;
+    mutable std::vector<Transform> m_X;
+    mutable std::vector<SpatialVec> m_V;
+};
+
 // Linear spring-dampers (translational, in body1's axes or a track frame's, with preload; a damper
 // component may be in series with a spring: Maxwell element), torsion spring-dampers and carried
 // loads. Forces act on the two bodies at the same spatial point (body2's attachment point), which
@@ -194,12 +248,24 @@ class SuspensionForce : public Force::Custom::Implementation {
           m_springs(std::move(springs)),
           m_torsions(std::move(torsions)),
           m_loads(std::move(loads)) {
-        for (SpringEl& e : m_springs)
+        for (SpringEl& e : m_springs) {
             for (int i = 0; i < 3; ++i)
                 if (e.kSeries[i] > 0) {
                     if (e.firstZ < 0) e.firstZ = m_numZ;
                     ++m_numZ;
                 }
+            e.slot1 = m_kin.slot(e.b1);
+            e.slot2 = m_kin.slot(e.b2);
+            if (e.trackAxes) e.slotAxes = m_kin.slot(e.axes);
+        }
+        for (TorsionEl& e : m_torsions) {
+            e.slot1 = m_kin.slot(e.b1);
+            e.slot2 = m_kin.slot(e.b2);
+        }
+        for (LoadEl& e : m_loads) {
+            e.slot = m_kin.slot(e.body);
+            e.slotLevel = m_kin.slot(e.level);
+        }
     }
 
     /// Damper displacements of the Maxwell elements: z of the force subsystem from z0().
@@ -214,31 +280,30 @@ class SuspensionForce : public Force::Custom::Implementation {
                    Vector&) const override {
         const bool loads = m_sh->options.staticLoads;
         ++m_sh->forceEvaluations;
+        m_kin.read(s, true);
         for (const SpringEl& e : m_springs) {
             Vec3 d, dd, s1;
-            const Rotation R = kinematics(s, e, d, dd, s1);
+            const Rotation& R = kinematics(e, true, d, dd, s1);
             Vec3 f = force(s, e, d, dd);
             for (int i = 0; i < 3; ++i)
                 if (loads) f[i] += e.f0[i];
             const Vec3 F = R * f;
-            e.b2.applyForceToBodyPoint(s, e.point2, F, bodyForces);
+            m_kin.applyForce(e.slot2, e.point2, F, bodyForces);
             // body1 at the coincident point (conservative), or, in track axes, at its own point
-            e.b1.applyForceToBodyPoint(s, s1, -F, bodyForces);
+            m_kin.applyForce(e.slot1, s1, -F, bodyForces);
         }
         const bool damp = m_sh->options.damping;
         for (const TorsionEl& e : m_torsions) {
-            const Rotation& R1 = e.b1.getBodyRotation(s);
-            const Vec3 axisG = R1 * e.axis;
-            const double th = angle(s, e);
-            const double thd =
-                dot(e.b2.getBodyAngularVelocity(s) - e.b1.getBodyAngularVelocity(s), axisG);
+            const Vec3 axisG = m_kin.R_GB(e.slot1) * e.axis;
+            const double th = angle(e);
+            const double thd = dot(m_kin.w_GB(e.slot2) - m_kin.w_GB(e.slot1), axisG);
             const double tau = -e.k * th - (damp ? e.c * thd : 0.0);
-            e.b2.applyBodyTorque(s, tau * axisG, bodyForces);
-            e.b1.applyBodyTorque(s, -tau * axisG, bodyForces);
+            m_kin.applyTorque(e.slot2, tau * axisG, bodyForces);
+            m_kin.applyTorque(e.slot1, -tau * axisG, bodyForces);
         }
         if (loads) {
             for (const LoadEl& e : m_loads) {
-                e.body.applyForceToBodyPoint(s, e.point, loadForce(s, e), bodyForces);
+                m_kin.applyForce(e.slot, e.point, loadForce(s, e), bodyForces);
             }
         }
     }
@@ -248,10 +313,11 @@ class SuspensionForce : public Force::Custom::Implementation {
         if (m_numZ == 0) return;
         const Vector& z = m_forces->getZ(s);
         Vector& zdot = m_forces->updZDot(s);
+        m_kin.read(s, false);
         for (const SpringEl& e : m_springs) {
             if (e.firstZ < 0) continue;
             Vec3 d, dd, s1;
-            kinematics(s, e, d, dd, s1);
+            kinematics(e, false, d, dd, s1);
             int k = e.firstZ;
             for (int i = 0; i < 3; ++i) {
                 if (!(e.kSeries[i] > 0)) continue;
@@ -263,10 +329,11 @@ class SuspensionForce : public Force::Custom::Implementation {
 
     Real calcPotentialEnergy(const State& s) const override {
         const bool loads = m_sh->options.staticLoads;
+        m_kin.read(s, false);
         Real pe = 0;
         for (const SpringEl& e : m_springs) {
             Vec3 d, dd, s1;
-            kinematics(s, e, d, dd, s1);
+            kinematics(e, false, d, dd, s1);
             int k = e.firstZ;
             for (int i = 0; i < 3; ++i) {
                 pe += 0.5 * e.k[i] * d[i] * d[i] - (loads ? e.f0[i] * d[i] : 0.0);
@@ -277,36 +344,39 @@ class SuspensionForce : public Force::Custom::Implementation {
             }
         }
         for (const TorsionEl& e : m_torsions) {
-            const double th = angle(s, e);
+            const double th = angle(e);
             pe += 0.5 * e.k * th * th;
         }
         if (loads) {  // constant loads only (straight track): potential -F . p
             for (const LoadEl& e : m_loads)
-                pe -= dot(loadForce(s, e), e.body.findStationLocationInGround(s, e.point));
+                pe -= dot(loadForce(s, e), m_kin.station(e.slot, e.point));
         }
         return pe;
     }
 
   private:
-    // Displacement d of point2 relative to point1 and its rate dd, in the element's axes (body1's,
-    // or a track frame's), and body1's material point s1 at point2. Returns the axes' rotation.
-    // In track axes s1 is body1's own point (point1), else body1's material point at point2.
-    static Rotation kinematics(const State& s, const SpringEl& e, Vec3& d, Vec3& dd, Vec3& s1) {
-        const Vec3 p2 = e.b2.findStationLocationInGround(s, e.point2);
-        const Vec3 p1 = e.b1.findStationLocationInGround(s, e.point1);
+    // Displacement d of point2 relative to point1 and (with `rates`) its rate dd, in the
+    // element's axes (body1's, or a track frame's), and body1's material point s1 at point2.
+    // Returns the axes' rotation. In track axes s1 is body1's own point (point1), else body1's
+    // material point at point2. Reads the slots of the last m_kin.read().
+    const Rotation& kinematics(const SpringEl& e, bool rates, Vec3& d, Vec3& dd, Vec3& s1) const {
+        const Vec3 p2 = m_kin.station(e.slot2, e.point2);
+        const Vec3 p1 = m_kin.station(e.slot1, e.point1);
         if (e.trackAxes) {
-            const Rotation& R = e.axes.getBodyRotation(s);
+            const Rotation& R = m_kin.R_GB(e.slotAxes);
             d = ~R * (p2 - p1) - e.d0;
             s1 = e.point1;
-            dd = ~R * (e.b2.findStationVelocityInGround(s, e.point2) -
-                       e.b1.findStationVelocityInGround(s, e.point1));
+            if (rates)
+                dd = ~R * (m_kin.stationVelocity(e.slot2, e.point2) -
+                           m_kin.stationVelocity(e.slot1, e.point1));
             return R;
         }
-        const Rotation& R = e.b1.getBodyRotation(s);
+        const Rotation& R = m_kin.R_GB(e.slot1);
         d = ~R * (p2 - p1);
-        s1 = e.b1.findStationAtGroundPoint(s, p2);
-        dd = ~R * (e.b2.findStationVelocityInGround(s, e.point2) -
-                   e.b1.findStationVelocityInGround(s, s1));
+        s1 = m_kin.stationAt(e.slot1, p2);
+        if (rates)
+            dd = ~R *
+                 (m_kin.stationVelocity(e.slot2, e.point2) - m_kin.stationVelocity(e.slot1, s1));
         return R;
     }
     // -K d - C dd, or for a Maxwell component -K d - ks (d - x).
@@ -325,8 +395,8 @@ class SuspensionForce : public Force::Custom::Implementation {
         }
         return f;
     }
-    static double angle(const State& s, const TorsionEl& e) {
-        const Rotation Rrel = ~e.b1.getBodyRotation(s) * e.b2.getBodyRotation(s);
+    double angle(const TorsionEl& e) const {
+        const Rotation Rrel = ~m_kin.R_GB(e.slot1) * m_kin.R_GB(e.slot2);
         const Vec4 aa = Rrel.convertRotationToAngleAxis();
         return aa[0] * dot(Vec3(aa[1], aa[2], aa[3]), e.axis);
     }
@@ -335,10 +405,9 @@ class SuspensionForce : public Force::Custom::Implementation {
         if (e.centrifugal) {
             // on a layout: the curvature where the body is (its distance ahead of the centre)
             double x = 0;
-            if (m_sh->program.layout)
-                x = (~e.level.getBodyTransform(s) * e.body.getBodyOriginLocation(s))[0];
+            if (m_sh->program.layout) x = (~m_kin.X_GB(e.slotLevel) * m_kin.X_GB(e.slot).p())[0];
             const TrackKinematics k = trackKinematics(m_sh->program, s.getTime(), x);
-            F += e.mass * k.V * k.V * k.kappa * (e.level.getBodyRotation(s) * Vec3(0, 1, 0));
+            F += e.mass * k.V * k.V * k.kappa * (m_kin.R_GB(e.slotLevel) * Vec3(0, 1, 0));
         }
         return F;
     }
@@ -347,6 +416,7 @@ class SuspensionForce : public Force::Custom::Implementation {
     std::vector<SpringEl> m_springs;
     std::vector<TorsionEl> m_torsions;
     std::vector<LoadEl> m_loads;
+    BodyKinematics m_kin;
     int m_numZ = 0;
     mutable ZIndex m_z0{0};
 };
@@ -357,16 +427,23 @@ class SuspensionForce : public Force::Custom::Implementation {
 class WheelRailForce : public Force::Custom::Implementation {
   public:
     WheelRailForce(Shared* sh, std::vector<ContactEl> contacts)
-        : m_sh(sh), m_contacts(std::move(contacts)) {}
+        : m_sh(sh), m_contacts(std::move(contacts)) {
+        for (ContactEl& c : m_contacts) {
+            c.slotWheelset = m_kin.slot(c.wheelset);
+            c.slotAxleBox = m_kin.slot(c.axleBox);
+            c.slotTrack = m_kin.slot(c.track);
+        }
+    }
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                    Vector&) const override {
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
         const RsgeoTable& table = *m_sh->table;
         const double limit = table.wheelsetLimit_m();
+        m_kin.read(s, true);
         for (const ContactEl& c : m_contacts) {
-            const Transform& X_GT = c.track.getBodyTransform(s);
-            const Transform X_TA = ~X_GT * c.axleBox.getBodyTransform(s);
+            const Transform X_GT = m_kin.X_GB(c.slotTrack) * c.X_BT;
+            const Transform X_TA = ~X_GT * m_kin.X_GB(c.slotAxleBox);
             const double yLat = X_TA.p()[1];
             // Outside the table: evaluate at the edge; the integrator reports the derailment
             // after the step (a trial stage may overshoot).
@@ -395,10 +472,10 @@ class WheelRailForce : public Force::Custom::Implementation {
                 // Slip: velocity of the wheel's material point at the contact point relative to
                 // the rail (fixed in ground), in the local track frame.
                 const Vec3 pG = X_GT * p_TP;
-                const Vec3 stW = c.wheelset.findStationAtGroundPoint(s, pG);
-                const Vec3 v = ~X_GT.R() * c.wheelset.findStationVelocityInGround(s, stW) -
+                const Vec3 stW = m_kin.stationAt(c.slotWheelset, pG);
+                const Vec3 v = ~X_GT.R() * m_kin.stationVelocity(c.slotWheelset, stW) -
                                Vec3(0, rl.dy_ds, rl.dz_ds);
-                const Vec3 w = ~X_GT.R() * c.wheelset.getBodyAngularVelocity(s);
+                const Vec3 w = ~X_GT.R() * m_kin.w_GB(c.slotWheelset);
                 double xi_x = 0, xi_y = 0, xi_s = 0;
                 if (k.V > 1e-9) {
                     xi_x = dot(v, cx) / k.V;
@@ -416,7 +493,7 @@ class WheelRailForce : public Force::Custom::Implementation {
                 const double Fdamp =
                     m_sh->options.contactForces ? -m_sh->cContact_N_s_per_m * v[2] : 0.0;
                 const Vec3 F_T = Fc + N * n + Vec3(0, 0, Fdamp);
-                c.wheelset.applyForceToBodyPoint(s, stW, X_GT.R() * F_T, bodyForces);
+                m_kin.applyForce(c.slotWheelset, stW, X_GT.R() * F_T, bodyForces);
                 WheelContactOutput& o =
                     m_sh->lastContacts[static_cast<std::size_t>(2 * c.index + side)];
                 o.Fx_N = Fc[0];
@@ -443,6 +520,7 @@ class WheelRailForce : public Force::Custom::Implementation {
   private:
     Shared* m_sh;
     std::vector<ContactEl> m_contacts;
+    BodyKinematics m_kin;
 };
 
 Transform urdfTransform(const mbfile::Vec3d& xyz, const mbfile::Vec3d& rpy) {
@@ -472,6 +550,7 @@ void Impl::build(const mbfile::ModelFile& f) {
     level = MobilizedBody();
     trackMobods.clear();
     bodyOf.clear();
+    offsetOf.clear();
     jointMobod.clear();
     massive.clear();
     numFree = 0;
@@ -516,9 +595,9 @@ void Impl::build(const mbfile::ModelFile& f) {
             bodyOf[tf.link] = centreRoll;
             continue;
         }
-        if (!curved) {
-            bodyOf[tf.link] = MobilizedBody::Weld(centreRoll, Transform(Vec3(tf.x_m, 0, 0)),
-                                                  Body::Massless(), Transform());
+        if (!curved) {  // a frame of the centre's body: no weld body (cheaper evaluations)
+            bodyOf[tf.link] = centreRoll;
+            offsetOf[tf.link] = Transform(Vec3(tf.x_m, 0, 0));
             continue;
         }
         MobilizedBody::Planar off(level, Body::Massless());
@@ -549,6 +628,12 @@ void Impl::build(const mbfile::ModelFile& f) {
         return &nj;
     };
     std::set<std::string> consumed;
+    struct SelfWeight {
+        std::string link;
+        mbfile::Vec3d com_m;
+        double mass_kg;
+    };
+    std::vector<SelfWeight> selfWeights;
     for (const auto& jn : f.jointOrder) {
         if (consumed.count(jn)) continue;
         const mbfile::Joint& j = f.joints.at(jn);
@@ -578,8 +663,9 @@ void Impl::build(const mbfile::ModelFile& f) {
             const Inertia Io = Ic.shiftFromMassCenter(toVec3(l.com_m), l.mass_kg);
             body = Body::Rigid(MassProperties(l.mass_kg, toVec3(l.com_m), Io));
             massive.push_back(child);
+            selfWeights.push_back({child, l.com_m, l.mass_kg});
         }
-        const Transform X_PJ = urdfTransform(j.xyz_m, j.rpy_rad);
+        const Transform X_PJ = frameIn(j.parent) * urdfTransform(j.xyz_m, j.rpy_rad);
         MobilizedBody mob;
         if (chain.size() > 1) {
             const Vec3 a1 = unit(chain[0]->axis), a2 = unit(chain[1]->axis), a3 = cross(a1, a2);
@@ -613,15 +699,16 @@ void Impl::build(const mbfile::ModelFile& f) {
         }
         bodyOf[child] = mob;
     }
-    // Forces.
-    if (shared.options.staticLoads) Force::Gravity(*forces, *matter, -ZAxis, shared.g);
+    // Forces. Gravity (ground -z) is each massive link's weight at its mass centre, a load of
+    // the suspension element: the same force and potential as Simbody's Force::Gravity, without
+    // its per-body handle queries over every body, massless ones included (4 % of an evaluation).
     std::vector<SpringEl> springs;
     for (const auto& e : f.springs) {
         SpringEl el;
         el.b1 = bodyOf.at(e.body1);
         el.b2 = bodyOf.at(e.body2);
-        el.point1 = toVec3(e.point1);
-        el.point2 = toVec3(e.point2);
+        el.point1 = frameIn(e.body1) * toVec3(e.point1);
+        el.point2 = frameIn(e.body2) * toVec3(e.point2);
         el.k = toVec3(e.stiffness);
         el.c = toVec3(e.damping);
         el.f0 = toVec3(e.preload);
@@ -642,7 +729,10 @@ void Impl::build(const mbfile::ModelFile& f) {
                             UnitVec3(toVec3(e.axis)).asVec3(), e.stiffness, e.damping});
     std::vector<LoadEl> loads;
     for (const auto& e : f.loads)
-        loads.push_back({bodyOf.at(e.body), toVec3(e.point), e.mass_kg, e.centrifugal, level});
+        loads.push_back({bodyOf.at(e.body), frameIn(e.body) * toVec3(e.point), e.mass_kg,
+                         e.centrifugal, level});
+    for (const auto& w : selfWeights)
+        loads.push_back({bodyOf.at(w.link), toVec3(w.com_m), w.mass_kg, false, level});
     auto* suspension = new SuspensionForce(&shared, forces.get(), springs, torsions, loads);
     Force::Custom(*forces, suspension);
     contacts.clear();
@@ -651,8 +741,16 @@ void Impl::build(const mbfile::ModelFile& f) {
         double x = 0;  // its track frame's x ahead of the centre
         for (const auto& tf : f.trackFrames)
             if (tf.link == c.track) x = tf.x_m;
-        contacts.push_back({bodyOf.at(c.wheelset), bodyOf.at(c.axleBox), bodyOf.at(c.track),
-                            c.nominalRadius_m, x, static_cast<int>(i), c.name});
+        ContactEl el;
+        el.wheelset = bodyOf.at(c.wheelset);
+        el.axleBox = bodyOf.at(c.axleBox);
+        el.track = bodyOf.at(c.track);
+        el.X_BT = frameIn(c.track);
+        el.r0 = c.nominalRadius_m;
+        el.x_m = x;
+        el.index = static_cast<int>(i);
+        el.name = c.name;
+        contacts.push_back(el);
     }
     if (!contacts.empty()) {
         if (!shared.table)
@@ -733,6 +831,17 @@ void Impl::build(const mbfile::ModelFile& f) {
     numFree = static_cast<int>(jointMobod.size());
 }
 
+Transform Impl::frameIn(const std::string& link) const {
+    const auto it = offsetOf.find(link);
+    return it == offsetOf.end() ? Transform() : it->second;
+}
+
+RelativeHeading Impl::headingOf(const CoordMap& c, double t) const {
+    // the centre's own frame (x = 0, every coordinate but a yaw): no relative heading
+    if (c.yawOffsetX == 0) return RelativeHeading{};
+    return relativeHeading(shared.program, t, c.yawOffsetX);
+}
+
 void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
     if (y.size() != layout.size())
         throw InputError(path, 0,
@@ -740,36 +849,45 @@ void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
                              std::to_string(layout.size()) + " states");
     state.setTime(t);
     const TrackKinematics k = trackKinematics(shared.program, t);
+    // the state's vectors fetched once (each upd call invalidates the stages that depend on it)
+    Vector& q = state.updQ();
+    Vector& u = state.updU();
     level.setQToFitTransform(state, Transform());
     for (const CoordMap& c : coords) {
         if (c.spin) {
-            if (zeroSpinAngles) state.updQ()[c.qi] = 0;
-            state.updU()[c.ui] = k.V / c.spinRadius_m + y[c.state];
+            if (zeroSpinAngles) q[c.qi] = 0;
+            u[c.ui] = k.V / c.spinRadius_m + y[c.state];
         } else {
-            const RelativeHeading h = relativeHeading(shared.program, t, c.yawOffsetX);
-            state.updQ()[c.qi] = y[c.state] + h.value;
-            state.updU()[c.ui] = y[c.state + 1] + h.dot;
+            const RelativeHeading h = headingOf(c, t);
+            q[c.qi] = y[c.state] + h.value;
+            u[c.ui] = y[c.state + 1] + h.dot;
         }
     }
-    for (const MaxwellState& x : maxwell) forces->updZ(state)[x.zi] = y[x.state];
+    if (!maxwell.empty()) {
+        Vector& z = forces->updZ(state);
+        for (const MaxwellState& x : maxwell) z[x.zi] = y[x.state];
+    }
     system->prescribe(state);
 }
 
 void Impl::readDerivatives(StateVector& ydot) const {
     if (ydot.size() != layout.size()) ydot.resize(layout.size());
     const TrackKinematics k = trackKinematics(shared.program, state.getTime());
+    const Vector& u = state.getU();
+    const Vector& udot = state.getUDot();
     for (const CoordMap& c : coords) {
-        const double udot = state.getUDot()[c.ui];
         if (c.spin) {
-            ydot[c.state] = udot - k.Vdot / c.spinRadius_m;
+            ydot[c.state] = udot[c.ui] - k.Vdot / c.spinRadius_m;
         } else {
-            const RelativeHeading h =
-                relativeHeading(shared.program, state.getTime(), c.yawOffsetX);
-            ydot[c.state] = state.getU()[c.ui] - h.dot;
-            ydot[c.state + 1] = udot - h.ddot;
+            const RelativeHeading h = headingOf(c, state.getTime());
+            ydot[c.state] = u[c.ui] - h.dot;
+            ydot[c.state + 1] = udot[c.ui] - h.ddot;
         }
     }
-    for (const MaxwellState& x : maxwell) ydot[x.state] = forces->getZDot(state)[x.zi];
+    if (!maxwell.empty()) {
+        const Vector& zdot = forces->getZDot(state);
+        for (const MaxwellState& x : maxwell) ydot[x.state] = zdot[x.zi];
+    }
 }
 
 void Impl::readState(const State& s, StateVector& y) const {
@@ -779,7 +897,7 @@ void Impl::readState(const State& s, StateVector& y) const {
         if (c.spin) {
             y[c.state] = s.getU()[c.ui] - k.V / c.spinRadius_m;
         } else {
-            const RelativeHeading h = relativeHeading(shared.program, s.getTime(), c.yawOffsetX);
+            const RelativeHeading h = headingOf(c, s.getTime());
             y[c.state] = s.getQ()[c.qi] - h.value;
             y[c.state + 1] = s.getU()[c.ui] - h.dot;
         }
@@ -792,7 +910,8 @@ void Impl::checkDerailment(const State& s) const {
     const double limit = shared.table->wheelsetLimit_m();
     system->realize(s, Stage::Position);
     for (const ContactEl& c : contacts) {
-        const Transform X_TA = ~c.track.getBodyTransform(s) * c.axleBox.getBodyTransform(s);
+        const Transform X_TA =
+            ~(c.track.getBodyTransform(s) * c.X_BT) * c.axleBox.getBodyTransform(s);
         double y = X_TA.p()[1];
         if (shared.program.irregularity) {  // relative to the rail it is farther from
             const double yl = y - shared.program.railUnder(s.getTime(), c.x_m, 0).y_m;

@@ -1,5 +1,12 @@
 // Simbody's integrators behind the TimeIntegrator interface, over the full Simbody state (the
 // spin angles and the track-frame coordinates included), and the "simbody" model-factory hook.
+//
+// Outputs between internal steps: the explicit integrators step freely (one internal step per
+// stepTo) and the output state is the cubic Hermite interpolant of the Simbody state Y = (q, u, z)
+// between the two step ends, from Y and its derivative at each (the interpolation Simbody's
+// integrators use themselves). Simbody's own interpolated state (stepTo(report time)) copies the
+// whole State and realizes it through Acceleration at every output: with outputs every 1 ms and
+// steps of about 0.8 ms that was a third of the simulation's time. CPodes keeps Simbody's.
 
 #include <Simbody.h>
 
@@ -51,6 +58,15 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             if (c.spin && k < spin.size()) m_impl.state.updQ()[c.qi] = spin[k++];
         const long before = m_impl.shared.forceEvaluations;
         m_integ->initialize(m_impl.state);
+        m_ownOutputs = m_kind != "cpodes";
+        if (m_ownOutputs) {
+            const State& a = m_integ->getAdvancedState();
+            m_out = a;
+            readStepEnd(a);
+            m_t0 = m_t1;
+            m_Y0 = m_Y1;
+            m_Yd0 = m_Yd1;
+        }
         m_evaluations = m_impl.shared.forceEvaluations - before;  // counts restart with the steps
         m_steps0 = 0;
     }
@@ -68,16 +84,22 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             ~Count() { total += now - before; }
         } count{m_evaluations, m_impl.shared.forceEvaluations, before};
         try {
-            while (m_integ->getTime() < tOut) {
-                if (m_integ->getNumStepsTaken() - m_steps0 > m_settings.maxSteps)
-                    throw SolverError("simbody integrator: more than solver.max_steps steps");
-                const Integrator::SuccessfulStepStatus st = m_integ->stepTo(tOut);
-                if (st == Integrator::EndOfSimulation)
-                    throw SolverError(
-                        "simbody integrator: end of simulation at t = " +
-                        std::to_string(m_integ->getTime()) + " s: " +
-                        Integrator::getTerminationReasonString(m_integ->getTerminationReason()));
-                m_impl.checkDerailment(m_integ->getState());
+            if (m_ownOutputs) {
+                while (m_t1 < tOut) {  // internal steps until one ends at or after tOut
+                    takeStep(Infinity);
+                    const State& a = m_integ->getAdvancedState();
+                    m_impl.checkDerailment(a);
+                    m_t0 = m_t1;
+                    std::swap(m_Y0, m_Y1);
+                    std::swap(m_Yd0, m_Yd1);
+                    readStepEnd(a);
+                }
+                interpolate(tOut);
+            } else {
+                while (m_integ->getTime() < tOut) {
+                    takeStep(tOut);
+                    m_impl.checkDerailment(m_integ->getState());
+                }
             }
         } catch (const DerailmentError&) {
             throw;
@@ -87,7 +109,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             throw SolverError(std::string("simbody integrator failed at t = ") +
                               std::to_string(m_integ->getTime()) + " s: " + e.what());
         }
-        const State& s = m_integ->getState();
+        const State& s = outputState();
         m_spinAngles.clear();
         for (const auto& c : m_impl.coords)
             if (c.spin) m_spinAngles.push_back(s.getQ()[c.qi]);
@@ -112,12 +134,13 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         std::vector<std::pair<std::string, double>> out;
         if (!m_integ) return out;
         for (const auto& c : m_impl.coords)
-            if (c.spin) out.emplace_back(spinAngleColumn(c.name), m_integ->getState().getQ()[c.qi]);
+            if (c.spin) out.emplace_back(spinAngleColumn(c.name), outputState().getQ()[c.qi]);
         return out;
     }
 
     double energy() const override {
-        const SimTK::State& s = m_integ->getState();
+        if (m_ownOutputs) m_impl.system->prescribe(m_out);  // the track frames at the output time
+        const SimTK::State& s = outputState();
         m_impl.system->realize(s, SimTK::Stage::Dynamics);
         return m_impl.system->calcEnergy(s);
     }
@@ -125,10 +148,46 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
     double jointQ(const std::string& joint) const override {
         auto it = m_impl.jointMobod.find(joint);
         if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
-        return it->second.mob.getOneQ(m_integ->getState(), it->second.k);
+        return it->second.mob.getOneQ(outputState(), it->second.k);
     }
 
   private:
+    // One stepTo (an internal step, or up to reportTime with Simbody's interpolation).
+    void takeStep(SimTK::Real reportTime) {
+        using namespace SimTK;
+        if (m_integ->getNumStepsTaken() - m_steps0 > m_settings.maxSteps)
+            throw SolverError("simbody integrator: more than solver.max_steps steps");
+        const Integrator::SuccessfulStepStatus st = m_integ->stepTo(reportTime);
+        if (st == Integrator::EndOfSimulation)
+            throw SolverError(
+                "simbody integrator: end of simulation at t = " +
+                std::to_string(m_integ->getTime()) +
+                " s: " + Integrator::getTerminationReasonString(m_integ->getTerminationReason()));
+    }
+    // Y and dY/dt of a step end (the advanced state, realized through Acceleration by the step).
+    void readStepEnd(const SimTK::State& a) {
+        m_impl.system->realize(a, SimTK::Stage::Acceleration);
+        m_t1 = a.getTime();
+        m_Y1 = a.getY();
+        m_Yd1 = a.getYDot();
+    }
+    // The output state at t in [t0, t1]: cubic Hermite in Y between the step ends.
+    void interpolate(double t) {
+        const double h = m_t1 - m_t0;
+        SimTK::Vector& Y = m_out.updY();
+        if (!(h > 0)) {
+            Y = m_Y1;
+        } else {
+            const double x = (t - m_t0) / h, x2 = x * x, x3 = x2 * x;
+            const double h00 = 2 * x3 - 3 * x2 + 1, h10 = (x3 - 2 * x2 + x) * h,
+                         h01 = -2 * x3 + 3 * x2, h11 = (x3 - x2) * h;
+            for (int i = 0; i < Y.size(); ++i)
+                Y[i] = h00 * m_Y0[i] + h10 * m_Yd0[i] + h01 * m_Y1[i] + h11 * m_Yd1[i];
+        }
+        m_out.setTime(t);
+    }
+    const SimTK::State& outputState() const { return m_ownOutputs ? m_out : m_integ->getState(); }
+
     mb::Impl& m_impl;
     SolverSettings m_settings;
     std::string m_kind;
@@ -136,7 +195,11 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
     std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
     StateVector m_y;                   ///< the state of the last advanceTo
     long m_steps0 = 0;
-    long m_evaluations = 0;  ///< right-hand-side (force) evaluations by this integrator
+    long m_evaluations = 0;     ///< right-hand-side (force) evaluations by this integrator
+    bool m_ownOutputs = false;  ///< outputs interpolated here (see the file comment)
+    double m_t0 = 0, m_t1 = 0;  ///< the last two step ends
+    SimTK::Vector m_Y0, m_Y1, m_Yd0, m_Yd1;
+    mutable SimTK::State m_out;  ///< the output state (prescribed by energy())
 };
 
 }  // namespace
