@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "bogie/analysis/eigen_analysis.h"
@@ -83,6 +84,7 @@ int runEquilibrium(const EquilibriumOptions& o) {
         values = rangeOption(o.sweep.substr(eq + 1), "--sweep " + key);
     }
     std::unique_ptr<CsvWriter> csv;  // columns from the model's state, opened at the first point
+    std::optional<ModelSetup> built;
     ProgressBar bar("equilibrium", o.quiet);
     StateVector seed;
     bool haveSeed = false;
@@ -100,10 +102,14 @@ int runEquilibrium(const EquilibriumOptions& o) {
             sets.push_back(k + "=" + v.str());
         }
         const Scenario s = loadScenario(o.scenario, sets);
-        ModelSetup m = buildModel(s, o.model);
-        if (i == 0) {
-            for (const auto& w : m.warnings) printWarning(w);
+        // One model for every point: the points differ in the track or the speed only, which
+        // settleAndSolve sets as the model's program (the table read and the model build, 10-20
+        // ms, were most of a seeded point's time).
+        if (!built) {
+            built = buildModel(s, o.model);
+            for (const auto& w : built->warnings) printWarning(w);
         }
+        ModelSetup& m = *built;
         try {
             const StateLayout& layout = m.model->layout();
             if (i == 0) {
