@@ -234,6 +234,44 @@ class BodyKinematics {
     mutable std::vector<SpatialVec> m_V;
 };
 
+// Two translations along orthogonal unit axes a1, a2 of the joint frame F (q = u = the two
+// displacements [m]): X_FM = (I, q0 a1 + q1 a2), V_FM = (0, u0 a1 + u1 a2), H constant. Two
+// consecutive prismatic joints through a massless link that no element refers to, as one body
+// (Simbody has no built-in two-translation mobilizer).
+class TranslationPair : public MobilizedBody::Custom::Implementation {
+  public:
+    TranslationPair(SimbodyMatterSubsystem& matter, const Vec3& a1, const Vec3& a2)
+        : Implementation(matter, 2, 2, 0), m_a1(a1), m_a2(a2) {}
+    Implementation* clone() const override { return new TranslationPair(*this); }
+    Transform calcMobilizerTransformFromQ(const State&, int, const Real* q) const override {
+        return Transform(Vec3(q[0] * m_a1 + q[1] * m_a2));
+    }
+    SpatialVec multiplyByHMatrix(const State&, int, const Real* u) const override {
+        return SpatialVec(Vec3(0), u[0] * m_a1 + u[1] * m_a2);
+    }
+    void multiplyByHTranspose(const State&, const SpatialVec& F, int, Real* f) const override {
+        f[0] = dot(F[1], m_a1);
+        f[1] = dot(F[1], m_a2);
+    }
+    SpatialVec multiplyByHDotMatrix(const State&, int, const Real*) const override {
+        return SpatialVec(Vec3(0), Vec3(0));
+    }
+    void multiplyByHDotTranspose(const State&, const SpatialVec&, int, Real* f) const override {
+        f[0] = f[1] = 0;
+    }
+    void setQToFitTransform(const State&, const Transform& X_FM, int, Real* q) const override {
+        q[0] = dot(X_FM.p(), m_a1);
+        q[1] = dot(X_FM.p(), m_a2);
+    }
+    void setUToFitVelocity(const State&, const SpatialVec& V_FM, int, Real* u) const override {
+        u[0] = dot(V_FM[1], m_a1);
+        u[1] = dot(V_FM[1], m_a2);
+    }
+
+  private:
+    Vec3 m_a1, m_a2;
+};
+
 // Linear spring-dampers (translational, in body1's axes or a track frame's, with preload; a damper
 // component may be in series with a spring: Maxwell element), torsion spring-dampers and carried
 // loads. Forces act on the two bodies at the same spatial point (body2's attachment point), which
@@ -618,11 +656,13 @@ void Impl::build(const mbfile::ModelFile& f) {
     for (const auto& e : f.loads) referenced.insert(e.body);
     for (const auto& e : f.contacts) referenced.insert({e.wheelset, e.axleBox, e.track});
     auto unit = [](const mbfile::Vec3d& a) { return UnitVec3(toVec3(a)).asVec3(); };
-    auto fusableNext = [&](const std::string& link) -> const mbfile::Joint* {
+    auto fusableNext = [&](const std::string& link,
+                           mbfile::JointType type =
+                               mbfile::JointType::Revolute) -> const mbfile::Joint* {
         const mbfile::Link& L = f.links.at(link);
         if (!L.massless || referenced.count(link) || L.childJoints.size() != 1) return nullptr;
         const mbfile::Joint& nj = f.joints.at(L.childJoints[0]);
-        if (nj.type != mbfile::JointType::Revolute) return nullptr;
+        if (nj.type != type) return nullptr;
         for (int i = 0; i < 3; ++i)
             if (nj.xyz_m[i] != 0 || nj.rpy_rad[i] != 0) return nullptr;
         return &nj;
@@ -649,6 +689,10 @@ void Impl::build(const mbfile::ModelFile& f) {
                     j3 && dot(a3, unit(j3->axis)) > 1 - 1e-12)
                     chain.push_back(j3);
             }
+        } else if (j.type == mbfile::JointType::Prismatic) {
+            if (const mbfile::Joint* j2 = fusableNext(j.child, mbfile::JointType::Prismatic);
+                j2 && std::abs(dot(unit(j.axis), unit(j2->axis))) < 1e-12)
+                chain.push_back(j2);
         }
         const std::string child = chain.back()->child;
         const mbfile::Link& l = f.links.at(child);
@@ -667,7 +711,11 @@ void Impl::build(const mbfile::ModelFile& f) {
         }
         const Transform X_PJ = frameIn(j.parent) * urdfTransform(j.xyz_m, j.rpy_rad);
         MobilizedBody mob;
-        if (chain.size() > 1) {
+        if (chain.size() > 1 && j.type == mbfile::JointType::Prismatic) {
+            mob = MobilizedBody::Custom(
+                parent, new TranslationPair(*matter, unit(j.axis), unit(chain[1]->axis)), X_PJ,
+                body, Transform());
+        } else if (chain.size() > 1) {
             const Vec3 a1 = unit(chain[0]->axis), a2 = unit(chain[1]->axis), a3 = cross(a1, a2);
             Mat33 cols;
             for (int i = 0; i < 3; ++i) {
