@@ -207,6 +207,29 @@ TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccurac
     EXPECT_LT(worst / amplitude, 1e-3);
 }
 
+// A model whose program changes must forget what its track frames cached for the earlier one
+// (OffsetMotion keeps its last three poses by time; `bogie equilibrium --sweep` reuses one model
+// for every radius): after R = 600 m, the right-hand side at R = 1000 m is a fresh model's, bit
+// for bit, at the same t and state. (Measured without the program-version check: the sweep's
+// equilibria at 650-3000 m off by up to 1.4 mrad.)
+TEST(MultibodyContact, AModelGivenAnotherCurveForgetsTheFormerOne) {
+    std::mt19937 rng(7);
+    const StateVector y = typicalState(rng);
+    const double phi = 2 * kPi / 180;
+    MultibodyModel reused(kCooperrider, reportParameters(), reportTable());
+    StateVector f600, fReused, fFresh;
+    reused.setProgram(program(30, 600, phi));
+    reused.rhs(0.0, y, f600);
+    reused.setProgram(program(30, 1000, phi));
+    reused.rhs(0.0, y, fReused);
+    MultibodyModel fresh(kCooperrider, reportParameters(), reportTable());
+    fresh.setProgram(program(30, 1000, phi));
+    fresh.rhs(0.0, y, fFresh);
+    EXPECT_GT((f600 - fFresh).cwiseAbs().maxCoeff(), 1e-6);  // the radius matters here
+    for (int i = 0; i < fFresh.size(); ++i)
+        EXPECT_EQ(fReused[i], fFresh[i]) << reused.layout().name(i);
+}
+
 // 130 m/s, from q1 = 1 mm: both models reach the hunting limit cycle; frequency over the last 2 s
 // of 10 s. The reference model hunts at about 5.7 Hz (report: just under 6 Hz).
 TEST(MultibodyContact, HuntsAt130mpsAtTheReferenceFrequency) {

@@ -45,6 +45,8 @@ struct Shared {
     /// Force evaluations (realizations through Dynamics: one per right-hand-side evaluation;
     /// Simbody caches, so a realization of an already realized state does not count).
     mutable long forceEvaluations = 0;
+    /// Incremented by every MultibodyModel::setProgram (elements that cache by time forget).
+    long programVersion = 0;
 };
 
 struct SpringEl {

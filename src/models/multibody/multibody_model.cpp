@@ -137,12 +137,27 @@ class OffsetMotion : public Motion::Custom::Implementation {
 
   private:
     Vec3 at(double t) const {
+        if (m_version != m_sh->programVersion) {  // a new program: forget the poses
+            m_version = m_sh->programVersion;
+            m_cachedT[0] = m_cachedT[1] = m_cachedT[2] = NaN;
+        }
+        if (t == m_cachedT[0]) return m_cached[0];
+        if (t == m_cachedT[1]) return m_cached[1];
+        if (t == m_cachedT[2]) return m_cached[2];
         const OperatingProgram& p = m_sh->program;
+        Vec3 v;
         if (p.layout) {
             const TrackLayout::Pose X = p.layout->relativePose(p.distance_m(t), m_x);
-            return Vec3(X.yaw_rad, X.x_m, X.y_m);
+            v = Vec3(X.yaw_rad, X.x_m, X.y_m);
+        } else {
+            v = localOffset(m_x, trackKinematics(p, t).kappa);
         }
-        return localOffset(m_x, trackKinematics(p, t).kappa);
+        // the last three times asked: a realization asks for t, t + h and t - h, position,
+        // velocity and acceleration stage each (a layout's relativePose was 6 % of an evaluation)
+        m_next = (m_next + 1) % 3;
+        m_cachedT[m_next] = t;
+        m_cached[m_next] = v;
+        return v;
     }
     // Only a radius ramp or a layout's transition moves the offset; its rate is small
     // (x^2 kappa_dot / 2), central differences in time are exact enough (h = 1e-3 s, the pose is
@@ -155,6 +170,10 @@ class OffsetMotion : public Motion::Custom::Implementation {
     }
     const Shared* m_sh;
     double m_x;
+    mutable double m_cachedT[3] = {NaN, NaN, NaN};
+    mutable Vec3 m_cached[3];
+    mutable int m_next = 0;
+    mutable long m_version = -1;
 };
 
 // Superelevation: Pin about the track x axis, position prescribed phi(t).
@@ -1015,6 +1034,7 @@ MultibodyModel::~MultibodyModel() = default;
 
 void MultibodyModel::setProgram(const OperatingProgram& program) {
     m->shared.program = program;
+    ++m->shared.programVersion;
     const bool curved = program.layout
                             ? program.layout->isCurved()
                             : program.start.curvature_per_m != 0 || program.radiusRate_m_per_s != 0;
