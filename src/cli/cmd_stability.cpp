@@ -104,7 +104,9 @@ int runEquilibrium(const EquilibriumOptions& o) {
         const Scenario s = loadScenario(o.scenario, sets);
         // One model for every point: the points differ in the track or the speed only, which
         // settleAndSolve sets as the model's program (the table read and the model build, 10-20
-        // ms, were most of a seeded point's time).
+        // ms, were most of a seeded point's time). A settling run of the multibody model starts
+        // from the previous run's wheel spin angles, which the model's state leaves out (its
+        // Newton solves set them to zero: the wheelsets are taken as bodies of revolution).
         if (!built) {
             built = buildModel(s, o.model);
             for (const auto& w : built->warnings) printWarning(w);

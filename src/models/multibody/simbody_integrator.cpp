@@ -66,6 +66,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             m_t0 = m_t1;
             m_Y0 = m_Y1;
             m_Yd0 = m_Yd1;
+            m_uncheckedStepEnd = false;
         }
         m_evaluations = m_impl.shared.forceEvaluations - before;  // counts restart with the steps
         m_steps0 = 0;
@@ -85,14 +86,21 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         } count{m_evaluations, m_impl.shared.forceEvaluations, before};
         try {
             if (m_ownOutputs) {
+                // A step end is checked for derailment once the outputs reach it: the step that
+                // overshoots tOut is checked by a later call (the run may end before it).
+                if (m_uncheckedStepEnd && m_t1 <= tOut) {
+                    m_uncheckedStepEnd = false;
+                    m_impl.checkDerailment(m_integ->getAdvancedState());
+                }
                 while (m_t1 < tOut) {  // internal steps until one ends at or after tOut
                     takeStep(Infinity);
                     const State& a = m_integ->getAdvancedState();
-                    m_impl.checkDerailment(a);
                     m_t0 = m_t1;
                     std::swap(m_Y0, m_Y1);
                     std::swap(m_Yd0, m_Yd1);
                     readStepEnd(a);
+                    m_uncheckedStepEnd = m_t1 > tOut;
+                    if (!m_uncheckedStepEnd) m_impl.checkDerailment(a);
                 }
                 interpolate(tOut);
             } else {
@@ -195,9 +203,10 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
     std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
     StateVector m_y;                   ///< the state of the last advanceTo
     long m_steps0 = 0;
-    long m_evaluations = 0;     ///< right-hand-side (force) evaluations by this integrator
-    bool m_ownOutputs = false;  ///< outputs interpolated here (see the file comment)
-    double m_t0 = 0, m_t1 = 0;  ///< the last two step ends
+    long m_evaluations = 0;           ///< right-hand-side (force) evaluations by this integrator
+    bool m_ownOutputs = false;        ///< outputs interpolated here (see the file comment)
+    double m_t0 = 0, m_t1 = 0;        ///< the last two step ends
+    bool m_uncheckedStepEnd = false;  ///< the step end t1 lies past the last output: unchecked
     SimTK::Vector m_Y0, m_Y1, m_Yd0, m_Yd1;
     mutable SimTK::State m_out;  ///< the output state (prescribed by energy())
 };
