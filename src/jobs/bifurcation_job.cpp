@@ -187,15 +187,20 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         y0[lat] += 1e-3;
     }
     const double settle = s.endTime_s > 0 ? s.endTime_s : 10.0;
+    // The cycle a run at speed v settles on from y (findStartCycle with the job's settings).
+    auto settleAt = [&](double v, const Eigen::VectorXd& y) {
+        OperatingPoint at = base;
+        at.speed_mps = v;
+        return findStartCycle(*m.model, *m.integrator, at, y, settle, section, sectionValue,
+                              detector.threshold_m);
+    };
     say("settling on the hunting cycle at " + fmt("%.2f", from) + " m/s for " +
         fmt("%.1f", settle) + " s ...");
-    StartCycle sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
-                                   detector.threshold_m);
+    StartCycle sc = settleAt(from, y0);
     if (!sc.found && y0[lat] - sectionValue < 5e-3) {  // below the Hopf point: a larger kick
         say(sc.message + "; again with " + layout.name(lat) + " 5 mm off the equilibrium");
         y0[lat] = sectionValue + 5e-3;
-        sc = findStartCycle(*m.model, *m.integrator, base, y0, settle, section, sectionValue,
-                            detector.threshold_m);
+        sc = settleAt(from, y0);
     }
     if (!sc.found) {
         rep.failed = true;
@@ -561,13 +566,6 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         rep.stopReason = what + " at " + fmt("%.2f", v) + " m/s";
         writeFileAtomically(dir + "/bifurcation.json", rep.json.dump(2) + "\n");
         return SolverError("bifurcation: " + rep.stopReason);
-    };
-    // The cycle a run at speed v settles on from y (findStartCycle with the job's settings).
-    auto settleAt = [&](double v, const Eigen::VectorXd& y) {
-        OperatingPoint at = base;
-        at.speed_mps = v;
-        return findStartCycle(*m.model, *m.integrator, at, y, settle, section, sectionValue,
-                              detector.threshold_m);
     };
     // The orbit through the settled state. A settled simulation ends on an attractor, whose
     // orbit is stable; an unstable one means the run was still lingering near an unstable cycle

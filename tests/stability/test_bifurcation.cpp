@@ -9,7 +9,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,6 +17,7 @@
 #include "bogie/jobs/bifurcation_job.h"
 #include "bogie/jobs/model_registry.h"
 #include "bogie/scenario/scenario.h"
+#include "support/csv_table.h"
 #include "support/temp_dir.h"
 
 using namespace bogie;
@@ -36,18 +36,25 @@ struct Diagram {
 // per wheel, a damping ratio of 1.7 % for the wheelset vertical and roll contact modes.
 const std::string kContactDamping = "parameters.c_contact_N_s_per_m=3e4";
 
+// The straight-track continuation (reference model, with the scenario overrides given) from
+// `from` down to `to` m/s or the fold, whichever comes first; no plots.
+Diagram continueBetween(const std::string& dir, const std::vector<std::string>& overrides,
+                        double from, double to) {
+    const Scenario s = loadScenario(kStraight, overrides);
+    ModelSetup m = buildModel(s);
+    BifurcationOptions o;
+    o.fromSpeed_mps = from;
+    o.toSpeed_mps = to;
+    o.stopAtFold = true;
+    o.plots = false;
+    return Diagram{bifurcationDiagram(m, s, dir, o), dir};
+}
+
 // A continuation from 55 m/s down to the fold, from a state on the hunting attractor at 60 m/s
 // (tests/data/README.md), with the scenario overrides given.
 Diagram continueFrom55(const std::string& dir, std::vector<std::string> overrides) {
     overrides.push_back("initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv");
-    const Scenario s = loadScenario(kStraight, overrides);
-    ModelSetup m = buildModel(s);
-    BifurcationOptions o;
-    o.fromSpeed_mps = 55;
-    o.toSpeed_mps = 40;
-    o.stopAtFold = true;
-    o.plots = false;
-    return Diagram{bifurcationDiagram(m, s, dir, o), dir};
+    return continueBetween(dir, overrides, 55, 40);
 }
 
 // The collapse of the hunting attractor on a ramp at -0.05 m/s per s from 56 m/s (ten times
@@ -222,47 +229,24 @@ TEST(Bifurcation, StraightTrackShortVariant) {
 // on; the unstable cycle's is 3 % smaller).
 TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
     bogie::test::TempDir dir;
-    const Scenario s = loadScenario(kStraight);
-    ModelSetup m = buildModel(s);
-    BifurcationOptions o;
-    o.fromSpeed_mps = 130;
-    o.toSpeed_mps = 127;
-    o.stopAtFold = true;
-    o.plots = false;
-    const BifurcationReport r = bifurcationDiagram(m, s, dir.path(), o);
-    EXPECT_EQ(r.json.value("start_settle_retries", -1), 1);
-    const auto lines = bogie::test::readLines(dir.path() + "/branches.csv");
-    ASSERT_GT(lines.size(), 2u);
-    auto fields = [](const std::string& l) {
-        std::vector<std::string> f;
-        std::stringstream ss(l);
-        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-        return f;
-    };
-    const std::vector<std::string> head = fields(lines.front());
-    auto column = [&](const std::string& name) {
-        const auto it = std::find(head.begin(), head.end(), name);
-        return static_cast<std::size_t>(it - head.begin());
-    };
-    const std::size_t stable = column("stable"), q1 = column("q1_amplitude_m");
-    ASSERT_LT(q1, head.size());
-    ASSERT_LT(stable, head.size());
-    std::vector<std::string> first;
-    for (const auto& l : lines)
-        if (l.rfind("cycle-quasi-static,", 0) == 0) {
-            first = fields(l);
-            break;
-        }
-    ASSERT_GT(first.size(), std::max(stable, q1));
-    EXPECT_EQ(first[stable], "1");
+    const Diagram d = continueBetween(dir.path(), {}, 130, 127);
+    EXPECT_EQ(d.report.json.value("start_settle_retries", -1), 1);
+    const bogie::test::CsvTable branches(dir.path() + "/branches.csv");  // throws: no file/column
+    ASSERT_GT(branches.size(), 1u);
+    std::size_t first = branches.size();  // the first orbit of the branch from 130 m/s
+    for (std::size_t r = 0; r < branches.size() && first == branches.size(); ++r)
+        if (branches.text(r, "branch") == "cycle-quasi-static") first = r;
+    ASSERT_LT(first, branches.size());
+    EXPECT_EQ(branches.text(first, "stable"), "1");
     // the attractor by simulation: 40 s from the scenario's start
+    const Scenario s = loadScenario(kStraight);
     ModelSetup sim = buildModel(s);
     TrajectoryRecorder rec;
     const SimulationResult run = runSimulation(
         *sim.model, *sim.integrator, 0.0, initialState(s, sim.model->layout()), 40.0, 1e-3, &rec);
     ASSERT_FALSE(run.derailed || run.solverFailed);
     const double attractor = huntingAmplitude(rec, 1.0, {sim.model->layout().find("q1")});
-    EXPECT_NEAR(std::stod(first[q1]), attractor, 0.005 * attractor);
+    EXPECT_NEAR(branches.number(first, "q1_amplitude_m"), attractor, 0.005 * attractor);
 }
 
 TEST(BifurcationCli, NoCycleAtTheStartSpeedIsASolverFailure) {
