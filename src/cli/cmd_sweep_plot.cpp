@@ -17,20 +17,30 @@ namespace bogie::cli {
 namespace {
 
 struct SweepOptions {
-    std::string scenario, model, out, radii, shard;
+    std::string scenario, model, out, radii, shard, method = "ramp";
     std::vector<std::string> sets;
     int jobs = 1;
     bool noPlots = false;
 };
 
 void printPoint(const SweepPoint& p, int done, int total, bool resumed) {
-    char b[400];
+    char how[160] = "";
+    if (p.nonlinear_mps > 0 && p.nonlinearMeasured) {
+        if (p.method == "continuation")
+            std::snprintf(how, sizeof how, "(fold; ramp at %.3g m/s per s: %.2f m/s) ",
+                          p.rampRate_mps2, p.ramp_mps);
+        else if (p.rampRate_mps2 != 0)
+            std::snprintf(how, sizeof how, "(ramp at %.3g m/s per s) ", p.rampRate_mps2);
+    } else if (p.nonlinear_mps > 0) {
+        std::snprintf(how, sizeof how, "(taken as the linear: supercritical, %s) ",
+                      p.method == "continuation" && p.fold_mps == 0 && p.ramp_mps > 0
+                          ? "no fold"
+                          : "no attractor");
+    }
+    char b[600];
     std::snprintf(b, sizeof b,
                   "[%d/%d] R = %.0f m: linear %.2f m/s (%.3f Hz), nonlinear %.2f m/s %s%s%s%s%s\n",
-                  done, total, p.radius_m, p.linear_mps, p.linearFrequency_Hz, p.nonlinear_mps,
-                  p.nonlinear_mps > 0 && !p.nonlinearMeasured
-                      ? "(taken as the linear: supercritical, no attractor) "
-                      : "",
+                  done, total, p.radius_m, p.linear_mps, p.linearFrequency_Hz, p.nonlinear_mps, how,
                   p.bifurcation.c_str(), resumed ? " (already done, resumed)" : "",
                   p.message.empty() ? "" : " -- ", p.message.c_str());
     std::cerr << b;
@@ -53,6 +63,7 @@ int runSweep(const SweepOptions& o) {
     s.radii_m = rangeOption(o.radii, "--radii");
     s.jobs = o.jobs;
     s.outDir = o.out;
+    s.method = o.method;
     if (!o.shard.empty()) {
         if (std::sscanf(o.shard.c_str(), "%d/%d", &s.shardIndex, &s.shardCount) != 2) {
             throw UsageError("--shard '" + o.shard + "': expected i/n, e.g. 2/4");
@@ -60,10 +71,11 @@ int runSweep(const SweepOptions& o) {
     }
     const auto points = runCriticalSpeedSweep(s, printPoint);
     std::cout << "radius_m,linear_critical_speed_mps,nonlinear_critical_speed_mps,"
-                 "nonlinear_measured,bifurcation\n";
+                 "nonlinear_measured,bifurcation,method,ramp_collapse_speed_mps,ramp_rate_mps2\n";
     for (const auto& p : points) {
-        std::printf("%.0f,%.2f,%.2f,%d,%s\n", p.radius_m, p.linear_mps, p.nonlinear_mps,
-                    p.nonlinearMeasured ? 1 : 0, p.bifurcation.c_str());
+        std::printf("%.0f,%.2f,%.2f,%d,%s,%s,%.2f,%.3g\n", p.radius_m, p.linear_mps,
+                    p.nonlinear_mps, p.nonlinearMeasured ? 1 : 0, p.bifurcation.c_str(),
+                    p.method.c_str(), p.ramp_mps, p.rampRate_mps2);
     }
     std::cout << "results in " << o.out << "/critical_speeds.csv\n";
     if (!o.noPlots && gnuplotAvailable()) {
@@ -180,6 +192,11 @@ void registerSweepAndPlotCommands(CLI::App& app, Context& ctx) {
         sub->add_option("--out", o->out, "output folder (created; rerun to resume)")->required();
         sub->add_option("--set", o->sets, "override a scenario value: KEY=VALUE");
         sub->add_flag("--no-plots", o->noPlots, "no PNG figure");
+        sub->add_option("--method", o->method,
+                        "nonlinear critical speed by 'ramp' (speed reduction, default) or "
+                        "'continuation' (the fold of the hunting cycle, continued from the "
+                        "ramp's start; each radius's diagram in OUT/points/R<radius>/)")
+            ->check(CLI::IsMember({"ramp", "continuation"}));
         sub->callback([&ctx, o]() { ctx.action = [o]() { return runSweep(*o); }; });
     }
     {

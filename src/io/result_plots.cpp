@@ -401,14 +401,26 @@ std::vector<std::string> plotResultFolder(const std::string& dir, std::vector<st
         const std::string measured = t.col("nonlinear_measured") >= 0
                                          ? "$" + std::to_string(t.col("nonlinear_measured") + 1)
                                          : "1";
+        // a sweep by continuation: the nonlinear speed is the fold, the ramp's result beside it
+        bool continuation = false;
+        const int contCol = t.col("continuation"), rampCol = t.col("ramp_collapse_speed_mps");
+        for (const auto& r : t.rows)
+            if (contCol >= 0 && r[static_cast<std::size_t>(contCol)] == 1) continuation = true;
+        std::vector<PlotSeries> series{
+            {f, "1:3", "linear (eigenvalues)", "linespoints pt 7"},
+            {f, "1:(" + measured + "==1 ? $5 : 1/0)",
+             continuation ? "nonlinear, measured: fold of the hunting cycle (continuation)"
+                          : "nonlinear, measured (speed reduction)",
+             "points pt 5 ps 1.3"},
+            {f, "1:(" + measured + "==0 ? $5 : 1/0)",
+             "nonlinear taken as the linear (supercritical, no attractor or no fold)",
+             "points pt 4 ps 1.6"}};
+        if (continuation && rampCol >= 0)
+            series.push_back({f, "1:" + std::to_string(rampCol + 1),
+                              "collapse on the speed ramp (rate in ramp_rate_mps2)",
+                              "points pt 2 ps 1.2"});
         linePlot(png("critical_speeds.png"), "Critical speeds against curve radius",
-                 "curve radius R [m]", "critical speed [m/s]",
-                 {{f, "1:3", "linear (eigenvalues)", "linespoints pt 7"},
-                  {f, "1:(" + measured + "==1 ? $5 : 1/0)", "nonlinear, measured (speed reduction)",
-                   "points pt 5 ps 1.3"},
-                  {f, "1:(" + measured + "==0 ? $5 : 1/0)",
-                   "nonlinear taken as the linear (supercritical, no attractor)",
-                   "points pt 4 ps 1.6"}});
+                 "curve radius R [m]", "critical speed [m/s]", series);
     }
     if (out.empty()) {
         throw InputError(dir, 0,

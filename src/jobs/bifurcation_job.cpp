@@ -178,7 +178,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         if (!near || std::abs(e.speed_mps - from) < std::abs(near->speed_mps - from)) near = &e;
     const double sectionValue = near ? near->equilibrium.y[lat] : 0.0;
     const HuntingDetector detector = huntingDetectorOf(s, layout);
-    StateVector y0 = initialState(s, layout);
+    StateVector y0 = o.startState ? *o.startState : initialState(s, layout);
+    if (o.startState && y0.size() != layout.size()) {
+        throw UsageError("bifurcation: the start state has " + std::to_string(y0.size()) +
+                         " values, the model " + std::to_string(layout.size()) + " states");
+    }
     if (y0.isZero()) {
         // no initial state given: the equilibrium at the start speed (in a curve, the bogie
         // set into the curve at once from zeros can reach the flange and derail: measured at
@@ -330,6 +334,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
 
     int orbitIndex = 0;
     double startAmplitude = 0;
+    bool shrankOntoEquilibrium = false;  // the branch ended at the Hopf point (supercritical)
     struct OrbitFile {
         std::string name;
         double p;
@@ -416,6 +421,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         say(line);
         ++orbitIndex;
         if (maxLat < 0.02 * startAmplitude) {
+            shrankOntoEquilibrium = true;
             return "the cycle has shrunk to " + fmt("%.3f", maxLat * 1e3) +
                    " mm (2 % of the first): it joins the equilibrium at the Hopf point";
         }
@@ -433,6 +439,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         rep.foldFound = cr.foldFound;
         rep.fold_mps = cr.foldP;
         rep.failed = cr.failed && !cr.foldFound;
+        rep.endsAtHopf = shrankOntoEquilibrium && !cr.foldFound;
         nlohmann::json events = nlohmann::json::array();
         for (const BranchEvent& e : cr.events) {
             events.push_back(
@@ -454,6 +461,8 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
             for (const WheelsetInfo& w : layout.wheelsets)
                 maxLat = std::max(maxLat, halfRangeOf(rec, w.lateral));
             rep.json["fold_amplitude_m"] = maxLat;
+            rep.foldState = cr.foldOrbit.y0;
+            rep.foldAmplitude_m = maxLat;
             rep.json["fold"] = {{"found", true},
                                 {"speed_mps", cr.foldP},
                                 {"orbit_speed_mps", cr.foldOrbit.p},
@@ -821,6 +830,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
                                     {"stop_reason", ra.stopReason}};
         if (!ra.foldFound) {
             rep.failed = true;
+            rep.endsAtHopf = shrankOntoEquilibrium;
             rep.stopReason = "the quasi-static branch ended before its fold: " + ra.stopReason;
             rep.lines.push_back("cycle branch (contact modes quasi-static): " +
                                 std::to_string(ra.points.size()) + " orbits; " + ra.stopReason);

@@ -549,6 +549,9 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
         "hunting amplitude (largest wheelset lateral half peak-to-peak) at the start speed " +
         fmt("%.2f", ns.start.speed_mps) + " m/s: " + fmt("%.3f", nl.startAmplitude_m * 1e3) +
         " mm");
+    rep.rampRate_mps2 = ns.rate_mps2;
+    rep.rampStartSpeed_mps = ns.start.speed_mps;
+    if (nl.huntingAtStart) rep.rampStartState = nl.stateAtStart;
     rep.json["nonlinear"] = {
         {"start_speed_mps", ns.start.speed_mps},    {"rate_mps2", ns.rate_mps2},
         {"threshold_m", ns.detector.threshold_m},   {"window_s", ns.detector.window_s},

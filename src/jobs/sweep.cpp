@@ -12,9 +12,13 @@
 #include <sstream>
 #include <thread>
 
+#include "bogie/analysis/nonlinear_critical.h"
+#include "bogie/analysis/simulation.h"
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
+#include "bogie/common/format.h"
 #include "bogie/common/paths.h"
+#include "bogie/jobs/bifurcation_job.h"
 #include "bogie/jobs/stability_jobs.h"
 
 namespace bogie {
@@ -42,7 +46,14 @@ nlohmann::json toJson(const SweepPoint& p) {
             {"bifurcation", p.bifurcation},
             {"message", p.message},
             {"wall_time_s", p.wall_s},
-            {"model", p.model}};
+            {"model", p.model},
+            {"method", p.method},
+            {"ramp_collapse_speed_mps", p.ramp_mps},
+            {"ramp_rate_mps2", p.rampRate_mps2},
+            {"fold_speed_mps", p.fold_mps},
+            {"fold_amplitude_m", p.foldAmplitude_m},
+            {"fold_confirmed", p.foldConfirmed},
+            {"fold_check_amplitude_m", p.confirmAmplitude_m}};
 }
 
 SweepPoint fromJson(const nlohmann::json& j) {
@@ -59,6 +70,14 @@ SweepPoint fromJson(const nlohmann::json& j) {
     p.message = j.at("message");
     p.wall_s = j.at("wall_time_s");
     p.model = j.value("model", std::string());
+    p.method = j.value("method", std::string("ramp"));
+    // points of sweeps before the method: the nonlinear speed is the ramp's
+    p.ramp_mps = j.value("ramp_collapse_speed_mps", p.nonlinearMeasured ? p.nonlinear_mps : 0.0);
+    p.rampRate_mps2 = j.value("ramp_rate_mps2", 0.0);
+    p.fold_mps = j.value("fold_speed_mps", 0.0);
+    p.foldAmplitude_m = j.value("fold_amplitude_m", 0.0);
+    p.foldConfirmed = j.value("fold_confirmed", -1);
+    p.confirmAmplitude_m = j.value("fold_check_amplitude_m", 0.0);
     return p;
 }
 
@@ -94,9 +113,138 @@ void writeCsv(const std::string& dir, const std::map<double, SweepPoint>& points
         o << R << "," << p.superelevation_deg << "," << num(p.linear_mps) << ","
           << num(p.linearFrequency_Hz) << "," << num(p.nonlinear_mps) << ","
           << num(p.belowThreshold_mps) << "," << (p.nonlinearMeasured ? 1 : 0) << "," << code << ","
-          << p.startSpeed_mps << "," << p.wall_s << "\n";
+          << p.startSpeed_mps << "," << num(p.ramp_mps) << ","
+          << (p.rampRate_mps2 != 0 ? p.rampRate_mps2 : std::nan("")) << "," << num(p.fold_mps)
+          << "," << (p.foldConfirmed >= 0 ? p.foldConfirmed : std::nan("")) << ","
+          << (p.foldConfirmed >= 0 ? p.foldAmplitude_m : std::nan("")) << ","
+          << (p.foldConfirmed >= 0 ? p.confirmAmplitude_m : std::nan("")) << ","
+          << (p.method == "continuation" ? 1 : 0) << "," << p.wall_s << "\n";
     }
     writeFileAtomically(dir + "/critical_speeds.csv", o.str());
+}
+
+std::string pointDir(const std::string& dir, double R) {
+    const std::string f = pointFile(dir, R);
+    return f.substr(0, f.size() - 5);  // without ".json"
+}
+
+// The continuation of a point whose ramp has run (`rep`): its nonlinear critical speed becomes
+// the fold of the hunting cycle continued from the ramp's start state, at the ramp's start speed.
+// Where that branch fails before a fold (measured at R = 900 m: the start cycle at 83.9 m/s, a
+// 9.8 Hz flange-contact motion, is not a periodic orbit Newton converges to), it is continued
+// once more from 3 m/s above the ramp's collapse, from the state the ramp reached there (the
+// ramp from its start state, run again to that speed): the attractor the ramp followed.
+constexpr double kFoldCheckAbove_mps = 0.35, kFoldCheck_s = 20.0;
+
+void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
+                   const CriticalSpeedsReport& rep, const std::string& dir, SweepPoint& p) {
+    p.nonlinear_mps = 0;
+    p.nonlinearMeasured = false;
+    if (rep.rampStartState.size() == 0) {
+        // no hunting attractor at the ramp's start: the ramp's verdict stands (supercritical:
+        // taken as the linear critical speed; else its message says why)
+        if (rep.nonlinearFound && !rep.nonlinearMeasured) p.nonlinear_mps = rep.nonlinearSpeed_mps;
+        if (p.message.empty() && !rep.nonlinearFound)
+            p.message = "no hunting cycle to continue: the ramp found none";
+        return;
+    }
+    auto diagram = [&](double from, const StateVector& y, std::string& failure) {
+        BifurcationOptions o;
+        o.fromSpeed_mps = from;
+        // down to the scenario's lowest speed (the ramp's floor) if it lies below the start
+        if (sc.analysis.minSpeed_mps > 0 && sc.analysis.minSpeed_mps < from)
+            o.toSpeed_mps = sc.analysis.minSpeed_mps;
+        o.stopAtFold = true;
+        o.plots = false;
+        o.threads = s.jobs > 1 ? 1 : 2;  // the sweep's jobs share the cores
+        o.modelOverride = s.model;
+        o.startState = y;
+        std::filesystem::create_directories(dir);
+        BifurcationReport b;
+        try {
+            b = bifurcationDiagram(m, sc, dir, o);
+        } catch (const std::exception& e) {
+            failure = e.what();
+            b.failed = true;
+            return b;
+        }
+        if (!b.foldFound && !b.endsAtHopf) failure = b.stopReason;
+        return b;
+    };
+    std::string failure;
+    BifurcationReport b = diagram(rep.rampStartSpeed_mps, rep.rampStartState, failure);
+    const double restart = p.ramp_mps + 3.0;
+    if (!failure.empty() && p.ramp_mps > 0 && restart < rep.rampStartSpeed_mps - 1.0) {
+        OperatingProgram ramp;
+        ramp.start = sc.program().start;
+        ramp.start.speed_mps = rep.rampStartSpeed_mps;
+        ramp.speedRate_mps2 = rep.rampRate_mps2;
+        m.model->setProgram(ramp);
+        const double t = (restart - rep.rampStartSpeed_mps) / rep.rampRate_mps2;
+        const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, rep.rampStartState,
+                                                 t, sc.outputStep_s, nullptr);
+        if (r.derailed || r.solverFailed) {
+            p.message = "continuation from " + formatNumber("%.2f", rep.rampStartSpeed_mps) +
+                        " m/s: " + failure + "; the ramp to " + formatNumber("%.2f", restart) +
+                        " m/s for a second start failed: " +
+                        (r.derailed ? r.derailmentMessage : r.solverMessage);
+            return;
+        }
+        const std::string first = failure;
+        failure.clear();
+        b = diagram(restart, r.finalState, failure);
+        p.message = "continued from " + formatNumber("%.2f", restart) +
+                    " m/s (3 m/s above the ramp's " +
+                    "collapse) after the branch from the ramp's start " +
+                    formatNumber("%.2f", rep.rampStartSpeed_mps) + " m/s failed: " + first;
+        if (!failure.empty()) {
+            p.message = "continuation from " + formatNumber("%.2f", rep.rampStartSpeed_mps) +
+                        " m/s: " + first + "; and from " + formatNumber("%.2f", restart) +
+                        " m/s: " + failure;
+            return;
+        }
+    } else if (!failure.empty()) {
+        p.message = "continuation: " + failure;
+        return;
+    }
+    if (b.foldFound) {
+        p.fold_mps = b.fold_mps;
+        p.foldAmplitude_m = b.foldAmplitude_m;
+        // the full model, 0.35 m/s above the fold, from the fold's state
+        OperatingProgram hold;
+        hold.start = sc.program().start;
+        hold.start.speed_mps = b.fold_mps + kFoldCheckAbove_mps;
+        m.model->setProgram(hold);
+        TrajectoryRecorder rec;
+        const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, b.foldState,
+                                                 kFoldCheck_s, sc.outputStep_s, &rec);
+        std::vector<int> lateral;
+        for (const WheelsetInfo& w : m.model->layout().wheelsets) lateral.push_back(w.lateral);
+        p.confirmAmplitude_m =
+            r.derailed || r.solverFailed ? 0.0 : huntingAmplitude(rec, 1.0, lateral);
+        p.foldConfirmed = p.confirmAmplitude_m >= 0.5 * b.foldAmplitude_m ? 1 : 0;
+        if (!p.foldConfirmed) {
+            p.message = "fold at " + formatNumber("%.2f", b.fold_mps) + " m/s (cycle " +
+                        formatNumber("%.3f", b.foldAmplitude_m * 1e3) +
+                        " mm) not confirmed: from its state the full model at " +
+                        formatNumber("%.2f", hold.start.speed_mps) + " m/s swings " +
+                        formatNumber("%.4f", p.confirmAmplitude_m * 1e3) + " mm after " +
+                        formatNumber("%.0f", kFoldCheck_s) +
+                        " s (less than half); no nonlinear critical speed by continuation" +
+                        (r.derailed ? " (derailed: " + r.derailmentMessage + ")" : "");
+            return;
+        }
+        p.nonlinear_mps = b.fold_mps;
+        p.nonlinearMeasured = true;
+        // a fold below the Hopf point: the cycle exists below the linear critical speed
+        if (p.linear_mps > 0 && b.fold_mps < p.linear_mps) p.bifurcation = "subcritical";
+        if (p.message.rfind("continued from", 0) != 0) p.message.clear();
+    } else if (b.endsAtHopf && p.linear_mps > 0) {
+        p.nonlinear_mps = p.linear_mps;  // taken, not measured
+        p.bifurcation = "supercritical";
+        p.message =
+            "the cycle branch shrinks onto the equilibrium at the Hopf point without a fold";
+    }
 }
 
 SweepPoint computePoint(const SweepSettings& s, double R) {
@@ -131,6 +279,10 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
                                : 0.0;
         p.bifurcation = rep.bifurcation;
         p.message = rep.nonlinearMessage;
+        p.ramp_mps = p.nonlinearMeasured ? p.nonlinear_mps : 0;
+        p.rampRate_mps2 = rep.rampRate_mps2;
+        p.method = s.method;
+        if (s.method == "continuation") continuePoint(s, sc, m, rep, pointDir(s.outDir, R), p);
     } catch (const std::exception& e) {
         p.message = e.what();
     }
@@ -150,6 +302,13 @@ std::vector<std::string> sweepColumns() {
             "nonlinear_measured",  // 1 measured collapse, 0 taken as the linear (supercritical)
             "bifurcation_code",    // 1 subcritical, 2 supercritical, 0 unknown
             "start_speed_mps",
+            "ramp_collapse_speed_mps",  // the ramp's collapse (both methods)
+            "ramp_rate_mps2",
+            "fold_speed_mps",  // continuation: the fold of the hunting cycle
+            "fold_confirmed",  // 1: the full model keeps the cycle 0.35 m/s above the fold
+            "fold_amplitude_m",
+            "fold_check_amplitude_m",  // after 20 s at 0.35 m/s above the fold
+            "continuation",            // 1: nonlinear_critical_speed_mps is the fold, 0: the ramp's
             "wall_time_s"};
 }
 
@@ -170,7 +329,10 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
     fs::create_directories(s.outDir + "/points", ec);
     if (ec) throw InputError(s.outDir, 0, "cannot create output folder (" + ec.message() + ")");
     std::map<double, SweepPoint> done = readPoints(s.outDir);
-    // Resuming must not mix models: a finished point of another model is an error.
+    if (s.method != "ramp" && s.method != "continuation") {
+        throw InputError("--method '" + s.method + "': expected ramp or continuation");
+    }
+    // Resuming must not mix models or methods: a finished point of another is an error.
     {
         const Scenario sc = loadScenario(s.scenarioPath, s.overrides);
         const std::string model = s.model.empty() ? sc.model : s.model;
@@ -181,6 +343,13 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
                                      " model, but the sweep runs the " + model +
                                      " model: choose another --out folder (or remove its "
                                      "points/ to start afresh)");
+            }
+            if (p.method != s.method) {
+                throw InputError(pointFile(s.outDir, R), 0,
+                                 "this point's nonlinear critical speed was found by the " +
+                                     p.method + " method, but the sweep runs --method " + s.method +
+                                     ": choose another --out folder (or remove its points/ to "
+                                     "start afresh)");
             }
         }
     }

@@ -249,6 +249,54 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
     EXPECT_NEAR(branches.number(first, "q1_amplitude_m"), attractor, 0.005 * attractor);
 }
 
+// `sweep critical-speeds --method continuation` (sweep.h), two radii at 2 deg.
+// R = 2000 m (the report's hysteresis case): the point's nonlinear critical speed is the fold of
+// the hunting cycle, continued from the state the ramp started from (60.04 m/s): measured
+// 48.69 m/s, inside the step protocol's bracket (hunting at 49, none at 48 m/s), below the linear
+// critical speed (50.04 m/s: subcritical) and above the ramp's collapse at -0.5 m/s per s
+// (47.69 m/s: the ramp lags the fold by 1.0 m/s; kept in its own column).
+// R = 900 m: the branch from the ramp's start (83.89 m/s, a flange-contact motion at 9.8 Hz) does
+// not converge, and the point is continued again from 3 m/s above the ramp's collapse (50.49):
+// fold 52.51 m/s, far below the linear critical speed (80.89 m/s).
+// At both, from the point's fold state the full model hunts 0.35 m/s above the fold and decays
+// 0.5 m/s below it (measured at 900 m: 3.12 mm held over 40 s, 0.0001 mm). About 60 s.
+TEST(BifurcationCli, SweepByContinuationGivesTheFoldAtEachRadius) {
+    bogie::test::TempDir d;
+    const std::string curve = BOGIE_SOURCE_DIR "/examples/scenarios/fig5-21-sweep.yaml";
+    std::string out;
+    ASSERT_EQ(bogie::test::runCommand(std::string(BOGIE_EXE) + " sweep critical-speeds " + curve +
+                                          " --radii 900:1100:2000 --jobs 2 --method continuation "
+                                          "--no-plots --out " +
+                                          d.path(),
+                                      out),
+              0)
+        << out;
+    const bogie::test::CsvTable t(d.path() + "/critical_speeds.csv");
+    ASSERT_EQ(t.size(), 2u);
+    for (const std::size_t row : {std::size_t{0}, std::size_t{1}}) {
+        SCOPED_TRACE("R = " + t.text(row, "radius_m") + " m");
+        const double fold = t.number(row, "fold_speed_mps");
+        EXPECT_EQ(t.number(row, "continuation"), 1);
+        EXPECT_EQ(t.number(row, "nonlinear_measured"), 1);
+        EXPECT_EQ(t.number(row, "nonlinear_critical_speed_mps"), fold);  // the fold is the result
+        EXPECT_EQ(t.number(row, "fold_confirmed"), 1);  // the sweep's own check above the fold
+        EXPECT_EQ(t.number(row, "ramp_rate_mps2"), -0.5);
+        EXPECT_EQ(t.number(row, "bifurcation_code"), 1);  // subcritical: below the Hopf point
+        EXPECT_LT(fold, t.number(row, "linear_critical_speed_mps"));
+        const double ramp = t.number(row, "ramp_collapse_speed_mps");
+        EXPECT_LT(ramp, fold);        // the ramp lags the fold ...
+        EXPECT_GT(ramp, fold - 2.5);  // ... by 1-2 m/s at -0.5 m/s per s
+        const std::string R = "track.radius_m=" + t.text(row, "radius_m");
+        const std::string point = d.path() + "/points/R" + t.text(row, "radius_m");
+        EXPECT_GT(amplitudeFromFoldState(point, fold + 0.35, 40.0, curve, {R}), 2e-4);
+        EXPECT_LT(amplitudeFromFoldState(point, fold - 0.5, 40.0, curve, {R}), 1e-5);
+    }
+    EXPECT_GT(t.number(1, "fold_speed_mps"), 48.0);  // R = 2000 m: the step protocol's bracket
+    EXPECT_LT(t.number(1, "fold_speed_mps"), 49.0);
+    EXPECT_NEAR(t.number(1, "linear_critical_speed_mps"), 50.04, 0.01);
+    EXPECT_NEAR(t.number(0, "fold_speed_mps"), 52.51, 0.2);  // R = 900 m, after the restart
+}
+
 TEST(BifurcationCli, NoCycleAtTheStartSpeedIsASolverFailure) {
     bogie::test::TempDir d;
     std::string out;

@@ -119,3 +119,21 @@ TEST(Sweep, ResumingWithAnotherModelIsRefused) {
     EXPECT_THAT(out, HasSubstr("R2000.json: this point was computed with the reference model, "
                                "but the sweep runs the simbody model"));
 }
+
+// Likewise a folder of one method: a ramp sweep's point is not resumed by a continuation sweep
+// (whose nonlinear critical speeds are folds), and the refusal names the point file.
+TEST(Sweep, ResumingWithAnotherMethodIsRefused) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000 --no-plots --out " + d.file("m"),
+                         out),
+              0)
+        << out;
+    EXPECT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000 --method continuation --no-plots --out " + d.file("m"),
+                         out),
+              1);
+    EXPECT_THAT(out, HasSubstr("R2000.json: this point's nonlinear critical speed was found by "
+                               "the ramp method, but the sweep runs --method continuation"));
+}

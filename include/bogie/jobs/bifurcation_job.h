@@ -67,6 +67,10 @@ struct BifurcationOptions {
     /// DIR/critical_speed.json when present.
     std::string rampResult;
     std::string modelOverride;  ///< --model, to build the extra workers alike
+    /// The state the start cycle is settled from (a state on or near the hunting attractor at the
+    /// start speed, e.g. a ramp's start state: `sweep critical-speeds --method continuation`);
+    /// empty: the scenario's initial state, else the equilibrium with a 1 mm kick.
+    std::optional<StateVector> startState;
 };
 
 struct BifurcationReport {
@@ -75,7 +79,12 @@ struct BifurcationReport {
     bool foldFound = false;
     double fold_mps = 0;
     double foldFrequency_Hz = 0;
-    bool failed = false;             ///< the cycle branch failed before its fold (exit 4)
+    StateVector foldState;  ///< the orbit nearest the fold at its section point (fold_state.csv)
+    double foldAmplitude_m = 0;  ///< its largest wheelset lateral half peak-to-peak
+    bool failed = false;         ///< the cycle branch failed before its fold (exit 4)
+    /// The cycle branch shrank onto the equilibrium (2 % of its start amplitude) without a fold:
+    /// a supercritical Hopf point, where the nonlinear critical speed is the linear one.
+    bool endsAtHopf = false;
     std::string stopReason;          ///< why the cycle branch ended
     std::vector<std::string> lines;  ///< summary lines to print, the last two as documented
     nlohmann::json json;

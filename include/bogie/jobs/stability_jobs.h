@@ -115,6 +115,10 @@ struct CriticalSpeedsReport {
     bool nonlinearMeasured = false;
     std::string nonlinearMessage;
     std::string bifurcation;  ///< "subcritical", "supercritical" or ""
+    /// The ramp: its rate [m/s per s] and start speed [m/s], and the state on the hunting
+    /// attractor it started from (empty when the bogie did not hunt at the start speed).
+    double rampRate_mps2 = 0, rampStartSpeed_mps = 0;
+    StateVector rampStartState;
     std::vector<StepResult> steps;
     std::vector<std::string> lines;  ///< summary lines to print
     nlohmann::json json;

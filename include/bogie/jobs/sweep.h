@@ -1,7 +1,22 @@
 #pragma once
 /// @file
 /// Critical speeds against curve radius (report Fig. 5.21): for each radius at the scenario's
-/// superelevation, the linear critical speed (eigenvalues) and the nonlinear one (speed reduction).
+/// superelevation, the linear critical speed (eigenvalues) and the nonlinear one, by `method`:
+/// - "ramp" (default): where the hunting attractor collapses on the scenario's speed ramp
+///   (critical-speed --nonlinear);
+/// - "continuation": the fold of the hunting cycle's branch (bifurcation_job.h), continued from
+///   the state the ramp started from (the ramp runs first: its start-speed retries find a speed
+///   where the bogie hunts, and its result is kept beside the fold). Where the branch shrinks onto
+///   the equilibrium without a fold (supercritical Hopf point) the nonlinear critical speed is
+///   taken as the linear one (nonlinear_measured 0); where the ramp finds no hunting attractor,
+///   likewise; where the continuation fails, the point has no nonlinear speed and says why. Each
+///   point's diagram is in DIR/points/R<radius>/ (branches.csv, fold_state.csv, ...).
+///   Every fold is checked with the full model (the continuation holds undamped modes
+///   quasi-static): 20 s at 0.35 m/s above the fold from the fold's state must keep at least half
+///   the fold's amplitude (fold_confirmed 1). Below the fold the bifurcation job has checked that
+///   the motion decays. An unconfirmed fold (measured: small cycles of 0.02-0.2 mm at a branch's
+///   end near the Hopf point) is written as fold_speed_mps with fold_confirmed 0, and the point
+///   has no nonlinear critical speed (its message says why).
 ///
 /// Runs on N threads (each point builds its own model), is resumable (each finished point is
 /// written atomically to DIR/points/R<radius>.json and skipped when the sweep is run again; a
@@ -24,6 +39,7 @@ struct SweepSettings {
     int shardIndex = 1;  ///< 1-based
     int shardCount = 1;
     std::string outDir;
+    std::string method = "ramp";  ///< "ramp" or "continuation"
 };
 
 struct SweepPoint {
@@ -32,7 +48,14 @@ struct SweepPoint {
     double linear_mps = 0, linearFrequency_Hz = 0;
     double nonlinear_mps = 0, belowThreshold_mps = 0, startSpeed_mps = 0;
     bool nonlinearMeasured =
-        false;  ///< false: taken as the linear one (supercritical, no attractor)
+        false;                    ///< false: taken as the linear one (supercritical, no attractor)
+    std::string method = "ramp";  ///< how nonlinear_mps was found ("ramp" or "continuation")
+    double ramp_mps = 0;          ///< the ramp's collapse speed (0: none measured)
+    double rampRate_mps2 = 0;     ///< the ramp's rate
+    double fold_mps = 0;          ///< continuation: the fold of the hunting cycle (0: none)
+    double foldAmplitude_m = 0;   ///< the fold orbit's largest wheelset lateral amplitude
+    int foldConfirmed = -1;       ///< 1 / 0: the full model keeps / loses the cycle above the fold
+    double confirmAmplitude_m = 0;  ///< the amplitude after the check's 20 s
     std::string bifurcation;
     std::string message;  ///< non-empty if a speed was not found
     double wall_s = 0;
