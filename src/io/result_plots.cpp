@@ -415,10 +415,29 @@ std::vector<std::string> plotResultFolder(const std::string& dir, std::vector<st
             {f, "1:(" + measured + "==0 ? $5 : 1/0)",
              "nonlinear taken as the linear (supercritical, no attractor or no fold)",
              "points pt 4 ps 1.6"}};
-        if (continuation && rampCol >= 0)
+        const int foldCol = t.col("fold_speed_mps"), confirmedCol = t.col("fold_confirmed");
+        if (continuation && foldCol >= 0 && confirmedCol >= 0)
+            series.push_back({f,
+                              "1:($" + std::to_string(confirmedCol + 1) + "==0 ? $" +
+                                  std::to_string(foldCol + 1) + " : 1/0)",
+                              "fold not confirmed by the full model (no result)",
+                              "points pt 6 ps 1.3"});
+        if (continuation && rampCol >= 0) {
+            // the ramp's rate, stated with its result (one rate per sweep)
+            std::string rate = "its rate in ramp_rate_mps2";
+            const int rateCol = t.col("ramp_rate_mps2");
+            for (const auto& r : t.rows) {
+                if (rateCol >= 0 && std::isfinite(r[static_cast<std::size_t>(rateCol)])) {
+                    char b[64];
+                    std::snprintf(b, sizeof b, "%.3g m/s per s",
+                                  r[static_cast<std::size_t>(rateCol)]);
+                    rate = b;
+                    break;
+                }
+            }
             series.push_back({f, "1:" + std::to_string(rampCol + 1),
-                              "collapse on the speed ramp (rate in ramp_rate_mps2)",
-                              "points pt 2 ps 1.2"});
+                              "collapse on the speed ramp (" + rate + ")", "points pt 2 ps 1.2"});
+        }
         linePlot(png("critical_speeds.png"), "Critical speeds against curve radius",
                  "curve radius R [m]", "critical speed [m/s]", series);
     }
