@@ -26,16 +26,19 @@ struct SweepOptions {
 void printPoint(const SweepPoint& p, int done, int total, bool resumed) {
     char how[160] = "";
     if (p.nonlinear_mps > 0 && p.nonlinearMeasured) {
-        if (p.method == "continuation")
+        if (p.method == "continuation" && p.ramp_mps > 0)
             std::snprintf(how, sizeof how, "(fold; ramp at %.3g m/s per s: %.2f m/s) ",
                           p.rampRate_mps2, p.ramp_mps);
+        else if (p.method == "continuation")
+            std::snprintf(how, sizeof how, "(fold; the ramp found no collapse) ");
         else if (p.rampRate_mps2 != 0)
             std::snprintf(how, sizeof how, "(ramp at %.3g m/s per s) ", p.rampRate_mps2);
     } else if (p.nonlinear_mps > 0) {
-        std::snprintf(how, sizeof how, "(taken as the linear: supercritical, %s) ",
-                      p.method == "continuation" && p.fold_mps == 0 && p.ramp_mps > 0
-                          ? "no fold"
-                          : "no attractor");
+        std::snprintf(how, sizeof how, "(taken as the linear: %s) ",
+                      p.method == "continuation" && p.fold_mps > 0 ? "the fold lies above it"
+                      : p.method == "continuation" && p.ramp_mps > 0
+                          ? "supercritical, no fold"
+                          : "supercritical, no attractor");
     }
     char b[600];
     std::snprintf(b, sizeof b,

@@ -413,7 +413,7 @@ std::vector<std::string> plotResultFolder(const std::string& dir, std::vector<st
                           : "nonlinear, measured (speed reduction)",
              "points pt 5 ps 1.3"},
             {f, "1:(" + measured + "==0 ? $5 : 1/0)",
-             "nonlinear taken as the linear (supercritical, no attractor or no fold)",
+             "nonlinear taken as the linear (supercritical, or a fold above it)",
              "points pt 4 ps 1.6"}};
         const int foldCol = t.col("fold_speed_mps"), confirmedCol = t.col("fold_confirmed");
         if (continuation && foldCol >= 0 && confirmedCol >= 0)

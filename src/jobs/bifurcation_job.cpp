@@ -367,11 +367,19 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // the section being at its value), not the branch: rejected, so that the step is halved.
     // Measured at R = 2000 m, 2 deg: from 0.26 mm at 48.96 m/s one step "converged" to 0.006 mm
     // at 47.66 m/s, 2.4 m/s below the Hopf point, with a stable equilibrium's multipliers.
+    // Within 1 m/s of the Hopf point a cycle of a supercritical branch shrinks fast (its amplitude
+    // goes as the root of the distance), so only a jump there is rejected: to less than a tenth
+    // of the last orbit, while that one still had a tenth of the first orbit's amplitude. Measured
+    // at R = 1200 m, 2 deg: the branch shrank smoothly (0.66 mm at 46.5, 0.50 mm at 45.0 m/s)
+    // and one step went to 0.019 mm at 43.5 m/s, below the Hopf point (44.31 m/s), where it was
+    // taken for the branch's end at the Hopf point.
     cs.reject = [&](const OrbitPoint&, const OrbitPoint& next) -> std::string {
         if (!(lastAmplitude > 0)) return {};
         const double a = largestLateral(record(next));
         const bool nearHopf = rep.hopfFound && std::abs(next.p - rep.hopf_mps) < 1.0;
-        if (a < 0.5 * lastAmplitude && !nearHopf) {
+        const bool jump = nearHopf ? a < 0.1 * lastAmplitude && lastAmplitude > 0.1 * startAmplitude
+                                   : a < 0.5 * lastAmplitude;
+        if (jump) {
             return "the orbit collapsed from " + fmt("%.3f", lastAmplitude * 1e3) + " to " +
                    fmt("%.3f", a * 1e3) + " mm in one step, at " + fmt("%.2f", next.p) +
                    " m/s (onto the equilibrium)";
@@ -385,6 +393,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         const double maxLat = largestLateral(rec);
         lastAmplitude = maxLat;
         if (orbitIndex == 0) startAmplitude = maxLat;
+        if (maxLat >= 0.1 * startAmplitude) {  // the last orbit of a tenth of the first's size
+            rep.lastLargeOrbitState = op.y0;
+            rep.lastLargeOrbitSpeed_mps = op.p;
+            rep.lastLargeOrbitAmplitude_m = maxLat;
+        }
         char name[32];
         std::snprintf(name, sizeof name, "orbits/orbit_%03d.csv", orbitIndex);
         {

@@ -128,14 +128,44 @@ std::string pointDir(const std::string& dir, double R) {
     return f.substr(0, f.size() - 5);  // without ".json"
 }
 
+// The largest wheelset lateral half peak-to-peak over the last second of `duration_s` at the
+// constant speed `speed_mps` from `y` (the full model, the scenario's solver); NaN and `why` set
+// when the run derails or the solver fails.
+double amplitudeAfter(ModelSetup& m, const Scenario& sc, const StateVector& y, double speed_mps,
+                      double duration_s, std::string& why) {
+    OperatingProgram hold;
+    hold.start = sc.program().start;
+    hold.start.speed_mps = speed_mps;
+    m.model->setProgram(hold);
+    TrajectoryRecorder rec;
+    const SimulationResult r =
+        runSimulation(*m.model, *m.integrator, 0.0, y, duration_s, sc.outputStep_s, &rec);
+    if (r.derailed || r.solverFailed) {
+        why = r.derailed ? "derailed: " + r.derailmentMessage : "solver failed: " + r.solverMessage;
+        return std::nan("");
+    }
+    std::vector<int> lateral;
+    for (const WheelsetInfo& w : m.model->layout().wheelsets) lateral.push_back(w.lateral);
+    return huntingAmplitude(rec, 1.0, lateral);
+}
+
+std::string mm(double v_m) { return formatNumber("%.4f", v_m * 1e3) + " mm"; }
+std::string mps(double v) { return formatNumber("%.2f", v) + " m/s"; }
+
+// The checks of a continuation's result with the full model (the continuation holds undamped
+// modes quasi-static, and a branch's end is not a proof): from the fold's state, 20 s at 0.35 m/s
+// above the fold must keep at least half the fold's amplitude and 20 s at 0.5 m/s below it must
+// leave less than a quarter (measured at R = 900 m: 40 s at 0.3 m/s below still swings 0.85 of it,
+// the passage near a fold is slow; at 0.5 m/s below 0.0001 mm). Relative to the fold's amplitude,
+// not to the hunting threshold: some folds are of cycles below 0.1 mm.
+constexpr double kAbove_mps = 0.35, kBelow_mps = 0.5, kCheck_s = 20.0;
+
 // The continuation of a point whose ramp has run (`rep`): its nonlinear critical speed becomes
 // the fold of the hunting cycle continued from the ramp's start state, at the ramp's start speed.
 // Where that branch fails before a fold (measured at R = 900 m: the start cycle at 83.9 m/s, a
 // 9.8 Hz flange-contact motion, is not a periodic orbit Newton converges to), it is continued
 // once more from 3 m/s above the ramp's collapse, from the state the ramp reached there (the
 // ramp from its start state, run again to that speed): the attractor the ramp followed.
-constexpr double kFoldCheckAbove_mps = 0.35, kFoldCheck_s = 20.0;
-
 void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
                    const CriticalSpeedsReport& rep, const std::string& dir, SweepPoint& p) {
     p.nonlinear_mps = 0;
@@ -148,6 +178,7 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
             p.message = "no hunting cycle to continue: the ramp found none";
         return;
     }
+    p.bifurcation.clear();  // from here on the continuation's verdict, not the ramp's
     auto diagram = [&](double from, const StateVector& y, std::string& failure) {
         BifurcationOptions o;
         o.fromSpeed_mps = from;
@@ -159,6 +190,8 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
         o.threads = s.jobs > 1 ? 1 : 2;  // the sweep's jobs share the cores
         o.modelOverride = s.model;
         o.startState = y;
+        std::error_code ec;
+        std::filesystem::remove_all(dir, ec);  // no orbit files of an earlier diagram
         std::filesystem::create_directories(dir);
         BifurcationReport b;
         try {
@@ -171,7 +204,7 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
         if (!b.foldFound && !b.endsAtHopf) failure = b.stopReason;
         return b;
     };
-    std::string failure;
+    std::string failure, note;  // note: how the result was reached, kept in the message
     BifurcationReport b = diagram(rep.rampStartSpeed_mps, rep.rampStartState, failure);
     const double restart = p.ramp_mps + 3.0;
     if (!failure.empty() && p.ramp_mps > 0 && restart < rep.rampStartSpeed_mps - 1.0) {
@@ -184,66 +217,93 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
         const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, rep.rampStartState,
                                                  t, sc.outputStep_s, nullptr);
         if (r.derailed || r.solverFailed) {
-            p.message = "continuation from " + formatNumber("%.2f", rep.rampStartSpeed_mps) +
-                        " m/s: " + failure + "; the ramp to " + formatNumber("%.2f", restart) +
-                        " m/s for a second start failed: " +
+            p.message = "continuation from " + mps(rep.rampStartSpeed_mps) + ": " + failure +
+                        "; the ramp to " + mps(restart) + " for a second start failed: " +
                         (r.derailed ? r.derailmentMessage : r.solverMessage);
             return;
         }
         const std::string first = failure;
         failure.clear();
         b = diagram(restart, r.finalState, failure);
-        p.message = "continued from " + formatNumber("%.2f", restart) +
-                    " m/s (3 m/s above the ramp's " +
-                    "collapse) after the branch from the ramp's start " +
-                    formatNumber("%.2f", rep.rampStartSpeed_mps) + " m/s failed: " + first;
         if (!failure.empty()) {
-            p.message = "continuation from " + formatNumber("%.2f", rep.rampStartSpeed_mps) +
-                        " m/s: " + first + "; and from " + formatNumber("%.2f", restart) +
-                        " m/s: " + failure;
+            p.message = "continuation from " + mps(rep.rampStartSpeed_mps) + ": " + first +
+                        "; and from " + mps(restart) + ": " + failure;
             return;
         }
+        note = "continued from " + mps(restart) +
+               " (3 m/s above the ramp's collapse) after the branch from the ramp's start " +
+               mps(rep.rampStartSpeed_mps) + " failed: " + first;
     } else if (!failure.empty()) {
         p.message = "continuation: " + failure;
         return;
     }
+    auto say = [&](const std::string& what) {
+        p.message = note.empty() ? what : note + "; " + what;
+    };
     if (b.foldFound) {
         p.fold_mps = b.fold_mps;
         p.foldAmplitude_m = b.foldAmplitude_m;
-        // the full model, 0.35 m/s above the fold, from the fold's state
-        OperatingProgram hold;
-        hold.start = sc.program().start;
-        hold.start.speed_mps = b.fold_mps + kFoldCheckAbove_mps;
-        m.model->setProgram(hold);
-        TrajectoryRecorder rec;
-        const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, b.foldState,
-                                                 kFoldCheck_s, sc.outputStep_s, &rec);
-        std::vector<int> lateral;
-        for (const WheelsetInfo& w : m.model->layout().wheelsets) lateral.push_back(w.lateral);
-        p.confirmAmplitude_m =
-            r.derailed || r.solverFailed ? 0.0 : huntingAmplitude(rec, 1.0, lateral);
-        p.foldConfirmed = p.confirmAmplitude_m >= 0.5 * b.foldAmplitude_m ? 1 : 0;
+        std::string why;
+        const double above =
+            amplitudeAfter(m, sc, b.foldState, b.fold_mps + kAbove_mps, kCheck_s, why);
+        p.confirmAmplitude_m = above;
+        if (!why.empty()) {
+            p.foldConfirmed = 0;
+            say("fold at " + mps(b.fold_mps) + " not confirmed: from its state at " +
+                mps(b.fold_mps + kAbove_mps) + " the full model " + why);
+            return;
+        }
+        const double below =
+            amplitudeAfter(m, sc, b.foldState, b.fold_mps - kBelow_mps, kCheck_s, why);
+        const bool holds = above >= 0.5 * b.foldAmplitude_m;
+        const bool dies = why.empty() && below < 0.25 * b.foldAmplitude_m;
+        p.foldConfirmed = holds && dies ? 1 : 0;
         if (!p.foldConfirmed) {
-            p.message = "fold at " + formatNumber("%.2f", b.fold_mps) + " m/s (cycle " +
-                        formatNumber("%.3f", b.foldAmplitude_m * 1e3) +
-                        " mm) not confirmed: from its state the full model at " +
-                        formatNumber("%.2f", hold.start.speed_mps) + " m/s swings " +
-                        formatNumber("%.4f", p.confirmAmplitude_m * 1e3) + " mm after " +
-                        formatNumber("%.0f", kFoldCheck_s) +
-                        " s (less than half); no nonlinear critical speed by continuation" +
-                        (r.derailed ? " (derailed: " + r.derailmentMessage + ")" : "");
+            say("fold at " + mps(b.fold_mps) + " (cycle " + mm(b.foldAmplitude_m) +
+                ") not confirmed by the full model from its state: after " +
+                formatNumber("%.0f", kCheck_s) + " s " + mm(above) + " at " +
+                mps(b.fold_mps + kAbove_mps) + (holds ? "" : " (less than half)") + ", " +
+                (why.empty() ? mm(below) : why) + " at " + mps(b.fold_mps - kBelow_mps) +
+                (dies ? "" : " (not below a quarter)") +
+                "; no nonlinear critical speed by continuation");
+            return;
+        }
+        if (p.linear_mps > 0 && b.fold_mps >= p.linear_mps) {
+            // measured at R = 2600 m: the large cycle folds 0.9 m/s above the Hopf point, below
+            // the fold the motion falls to a small oscillation; hunting of some amplitude is
+            // possible down to the linear critical speed, the nonlinear one is taken as that
+            p.nonlinear_mps = p.linear_mps;
+            say("the fold of the cycle (" + mps(b.fold_mps) +
+                ", confirmed) lies above the linear critical speed: the nonlinear critical speed "
+                "is taken as the linear one");
             return;
         }
         p.nonlinear_mps = b.fold_mps;
         p.nonlinearMeasured = true;
-        // a fold below the Hopf point: the cycle exists below the linear critical speed
-        if (p.linear_mps > 0 && b.fold_mps < p.linear_mps) p.bifurcation = "subcritical";
-        if (p.message.rfind("continued from", 0) != 0) p.message.clear();
-    } else if (b.endsAtHopf && p.linear_mps > 0) {
-        p.nonlinear_mps = p.linear_mps;  // taken, not measured
-        p.bifurcation = "supercritical";
-        p.message =
-            "the cycle branch shrinks onto the equilibrium at the Hopf point without a fold";
+        p.bifurcation = "subcritical";  // the fold below the Hopf point
+        p.message = note;
+    } else if (b.endsAtHopf && p.linear_mps > 0 && b.lastLargeOrbitState.size() > 0) {
+        // supercritical if 0.5 m/s below the Hopf point the branch's last large orbit decays
+        std::string why;
+        const double v = std::min(p.linear_mps, b.lastLargeOrbitSpeed_mps) - kBelow_mps;
+        const double a = amplitudeAfter(m, sc, b.lastLargeOrbitState, v, kCheck_s, why);
+        const std::string check = "from the branch's last orbit of " +
+                                  mm(b.lastLargeOrbitAmplitude_m) + " (at " +
+                                  mps(b.lastLargeOrbitSpeed_mps) + "), " +
+                                  formatNumber("%.0f", kCheck_s) + " s at " + mps(v) + ": ";
+        if (why.empty() && a < 0.25 * b.lastLargeOrbitAmplitude_m) {
+            p.nonlinear_mps = p.linear_mps;  // taken, not measured
+            p.bifurcation = "supercritical";
+            say("the cycle branch shrinks onto the equilibrium at the Hopf point without a fold; " +
+                check + mm(a) + " (decays)");
+        } else {
+            say("the cycle branch ends at the Hopf point, but the motion below it does not decay "
+                "(not confirmed supercritical): " +
+                check + (why.empty() ? mm(a) + " (not below a quarter)" : why) +
+                "; no nonlinear critical speed by continuation");
+        }
+    } else {
+        say("the continuation ended without a fold: " + b.stopReason);
     }
 }
 
@@ -256,6 +316,7 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
     sets.push_back("track.radius_m=" + v.str());
     SweepPoint p;
     p.radius_m = R;
+    p.method = s.method;  // also on a point that fails (resuming checks it)
     try {
         // inside the try: a point's failure (a model file that became unreadable, a bad value)
         // is that point's message, not the end of the process (an exception would escape the
@@ -281,10 +342,9 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
         p.message = rep.nonlinearMessage;
         p.ramp_mps = p.nonlinearMeasured ? p.nonlinear_mps : 0;
         p.rampRate_mps2 = rep.rampRate_mps2;
-        p.method = s.method;
         if (s.method == "continuation") continuePoint(s, sc, m, rep, pointDir(s.outDir, R), p);
     } catch (const std::exception& e) {
-        p.message = e.what();
+        p.message = p.message.empty() ? e.what() : p.message + "; then: " + e.what();
     }
     p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
@@ -396,16 +456,42 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
 std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs,
                                    const std::string& outDir) {
     std::map<double, SweepPoint> all;
+    std::map<double, std::string> from;  // the folder of each point
     for (const auto& d : dirs) {
         if (!fs::exists(d + "/points")) {
             throw InputError(d, 0, "not a sweep folder (no points/ inside)");
         }
-        for (const auto& [R, p] : readPoints(d)) all[R] = p;
+        for (const auto& [R, p] : readPoints(d)) {
+            // one model and one method in a merged table, as in a resumed one
+            for (const auto& [R0, q] : all) {
+                if ((!p.model.empty() && !q.model.empty() && p.model != q.model) ||
+                    p.method != q.method) {
+                    throw InputError(pointFile(d, R), 0,
+                                     "this point (" + p.model + " model, " + p.method +
+                                         " method) does not match " + pointFile(from[R0], R0) +
+                                         " (" + q.model + " model, " + q.method +
+                                         " method): merge the shards of one sweep");
+                }
+                break;
+            }
+            all[R] = p;
+            from[R] = d;
+        }
     }
     std::error_code ec;
     fs::create_directories(outDir + "/points", ec);
     for (const auto& [R, p] : all) {
         writeFileAtomically(pointFile(outDir, R), toJson(p).dump(2) + "\n");
+        // a continuation point's diagram folder goes with it
+        const std::string diagram = pointDir(from[R], R);
+        if (fs::is_directory(diagram) && fs::absolute(from[R]) != fs::absolute(outDir)) {
+            fs::remove_all(pointDir(outDir, R), ec);
+            fs::copy(diagram, pointDir(outDir, R), fs::copy_options::recursive, ec);
+            if (ec) {
+                throw InputError(pointDir(outDir, R), 0,
+                                 "cannot copy the point's diagram folder (" + ec.message() + ")");
+            }
+        }
     }
     writeCsv(outDir, all);
     std::vector<SweepPoint> out;

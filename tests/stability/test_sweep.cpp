@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "support/csv_table.h"
@@ -136,4 +137,32 @@ TEST(Sweep, ResumingWithAnotherMethodIsRefused) {
               1);
     EXPECT_THAT(out, HasSubstr("R2000.json: this point's nonlinear critical speed was found by "
                                "the ramp method, but the sweep runs --method continuation"));
+}
+
+// A merge joins the shards of one sweep: a point found by the other method (here a copy of a ramp
+// point marked as a continuation's) is refused, naming both point files.
+TEST(Sweep, MergingAnotherMethodsPointIsRefused) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
+                             " --radii 2000 --no-plots --out " + d.file("a"),
+                         out),
+              0)
+        << out;
+    std::filesystem::create_directories(d.file("b/points"));
+    std::string json = bogie::test::readFile(d.file("a/points/R2000.json"));
+    const std::string ramp = "\"method\": \"ramp\"";
+    ASSERT_NE(json.find(ramp), std::string::npos) << json;
+    json.replace(json.find(ramp), ramp.size(), "\"method\": \"continuation\"");
+    json.replace(json.find("\"radius_m\": 2000"), 16, "\"radius_m\": 2100");
+    {
+        std::ofstream f(d.file("b/points/R2100.json"));
+        f << json;
+    }
+    EXPECT_EQ(runCommand(kExe + " sweep merge " + d.file("a") + " " + d.file("b") + " --out " +
+                             d.file("c"),
+                         out),
+              1);
+    EXPECT_THAT(out, HasSubstr("R2100.json: this point (reference model, continuation method) "
+                               "does not match"));
 }

@@ -85,6 +85,10 @@ struct BifurcationReport {
     /// The cycle branch shrank onto the equilibrium (2 % of its start amplitude) without a fold:
     /// a supercritical Hopf point, where the nonlinear critical speed is the linear one.
     bool endsAtHopf = false;
+    /// The branch's last orbit with at least a tenth of the first orbit's amplitude (its section
+    /// state, speed and largest wheelset lateral amplitude): where a check of endsAtHopf starts.
+    StateVector lastLargeOrbitState;
+    double lastLargeOrbitSpeed_mps = 0, lastLargeOrbitAmplitude_m = 0;
     std::string stopReason;          ///< why the cycle branch ended
     std::vector<std::string> lines;  ///< summary lines to print, the last two as documented
     nlohmann::json json;

@@ -11,12 +11,14 @@
 ///   taken as the linear one (nonlinear_measured 0); where the ramp finds no hunting attractor,
 ///   likewise; where the continuation fails, the point has no nonlinear speed and says why. Each
 ///   point's diagram is in DIR/points/R<radius>/ (branches.csv, fold_state.csv, ...).
-///   Every fold is checked with the full model (the continuation holds undamped modes
-///   quasi-static): 20 s at 0.35 m/s above the fold from the fold's state must keep at least half
-///   the fold's amplitude (fold_confirmed 1). Below the fold the bifurcation job has checked that
-///   the motion decays. An unconfirmed fold (measured: small cycles of 0.02-0.2 mm at a branch's
-///   end near the Hopf point) is written as fold_speed_mps with fold_confirmed 0, and the point
-///   has no nonlinear critical speed (its message says why).
+///   Every result is checked with the full model (the continuation holds undamped modes
+///   quasi-static, and a branch's end proves nothing): from the fold's state 20 s at 0.35 m/s
+///   above the fold must keep at least half the fold's amplitude and 20 s at 0.5 m/s below it
+///   must leave less than a quarter (fold_confirmed 1); a branch that ends at the Hopf point is
+///   supercritical only if its last orbit of a tenth of the first one's amplitude decays (to less
+///   than a quarter) in 20 s at 0.5 m/s below the Hopf point. An unconfirmed fold is written as
+///   fold_speed_mps with fold_confirmed 0; such points have no nonlinear critical speed and no
+///   bifurcation type (the message says why).
 ///
 /// Runs on N threads (each point builds its own model), is resumable (each finished point is
 /// written atomically to DIR/points/R<radius>.json and skipped when the sweep is run again; a
