@@ -30,6 +30,13 @@ std::vector<std::string> rowsWithoutWallTime(const std::string& csv) {
     for (const auto& l : readLines(csv)) out.push_back(l.substr(0, l.rfind(',')));
     return out;
 }
+// `sweep critical-speeds` of the fast scenario at R = 2000 m into `dir`, with extra options;
+// returns the exit status, the output in `out`.
+int sweepAt2000(const std::string& dir, const std::string& extra, std::string& out) {
+    return runCommand(kExe + " sweep critical-speeds " + kScenario + " --radii 2000 " + extra +
+                          " --no-plots --out " + dir,
+                      out);
+}
 }  // namespace
 
 TEST(Sweep, ParallelEqualsOneByOne) {
@@ -106,17 +113,10 @@ TEST(Sweep, BadInput) {
 TEST(Sweep, ResumingWithAnotherModelIsRefused) {
     bogie::test::TempDir d;
     std::string out;
-    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
-                             " --radii 2000 --model reference --no-plots --out " + d.file("m"),
-                         out),
-              0)
-        << out;
+    ASSERT_EQ(sweepAt2000(d.file("m"), "--model reference", out), 0) << out;
     EXPECT_THAT(bogie::test::readFile(d.file("m/points/R2000.json")),
                 HasSubstr("\"model\": \"reference\""));
-    EXPECT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
-                             " --radii 2000 --model simbody --no-plots --out " + d.file("m"),
-                         out),
-              1);
+    EXPECT_EQ(sweepAt2000(d.file("m"), "--model simbody", out), 1);
     EXPECT_THAT(out, HasSubstr("R2000.json: this point was computed with the reference model, "
                                "but the sweep runs the simbody model"));
 }
@@ -126,15 +126,8 @@ TEST(Sweep, ResumingWithAnotherModelIsRefused) {
 TEST(Sweep, ResumingWithAnotherMethodIsRefused) {
     bogie::test::TempDir d;
     std::string out;
-    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
-                             " --radii 2000 --no-plots --out " + d.file("m"),
-                         out),
-              0)
-        << out;
-    EXPECT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
-                             " --radii 2000 --method continuation --no-plots --out " + d.file("m"),
-                         out),
-              1);
+    ASSERT_EQ(sweepAt2000(d.file("m"), "", out), 0) << out;
+    EXPECT_EQ(sweepAt2000(d.file("m"), "--method continuation", out), 1);
     EXPECT_THAT(out, HasSubstr("R2000.json: this point's nonlinear critical speed was found by "
                                "the ramp method, but the sweep runs --method continuation"));
 }
@@ -144,11 +137,7 @@ TEST(Sweep, ResumingWithAnotherMethodIsRefused) {
 TEST(Sweep, MergingAnotherMethodsPointIsRefused) {
     bogie::test::TempDir d;
     std::string out;
-    ASSERT_EQ(runCommand(kExe + " sweep critical-speeds " + kScenario +
-                             " --radii 2000 --no-plots --out " + d.file("a"),
-                         out),
-              0)
-        << out;
+    ASSERT_EQ(sweepAt2000(d.file("a"), "", out), 0) << out;
     std::filesystem::create_directories(d.file("b/points"));
     std::string json = bogie::test::readFile(d.file("a/points/R2000.json"));
     const std::string ramp = "\"method\": \"ramp\"";
