@@ -36,7 +36,7 @@ void printPoint(const SweepPoint& p, int done, int total, bool resumed) {
     } else if (p.nonlinear_mps > 0) {
         std::snprintf(how, sizeof how, "(taken as the linear: %s) ",
                       p.method == "continuation" && p.fold_mps > 0 ? "the fold lies above it"
-                      : p.method == "continuation" && p.ramp_mps > 0
+                      : p.method == "continuation" && !p.message.empty()
                           ? "supercritical, no fold"
                           : "supercritical, no attractor");
     }

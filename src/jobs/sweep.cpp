@@ -53,7 +53,9 @@ nlohmann::json toJson(const SweepPoint& p) {
             {"fold_speed_mps", p.fold_mps},
             {"fold_amplitude_m", p.foldAmplitude_m},
             {"fold_confirmed", p.foldConfirmed},
-            {"fold_check_amplitude_m", p.confirmAmplitude_m}};
+            // NaN (the check's run derailed or failed) as 0: JSON has no NaN
+            {"fold_check_amplitude_m",
+             std::isfinite(p.confirmAmplitude_m) ? p.confirmAmplitude_m : 0.0}};
 }
 
 SweepPoint fromJson(const nlohmann::json& j) {
@@ -70,14 +72,18 @@ SweepPoint fromJson(const nlohmann::json& j) {
     p.message = j.at("message");
     p.wall_s = j.at("wall_time_s");
     p.model = j.value("model", std::string());
+    // keys added with --method continuation: absent (or null) in older point files
+    auto number = [&j](const char* key, double fallback) {
+        return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+    };
     p.method = j.value("method", std::string("ramp"));
     // points of sweeps before the method: the nonlinear speed is the ramp's
-    p.ramp_mps = j.value("ramp_collapse_speed_mps", p.nonlinearMeasured ? p.nonlinear_mps : 0.0);
-    p.rampRate_mps2 = j.value("ramp_rate_mps2", 0.0);
-    p.fold_mps = j.value("fold_speed_mps", 0.0);
-    p.foldAmplitude_m = j.value("fold_amplitude_m", 0.0);
-    p.foldConfirmed = j.value("fold_confirmed", -1);
-    p.confirmAmplitude_m = j.value("fold_check_amplitude_m", 0.0);
+    p.ramp_mps = number("ramp_collapse_speed_mps", p.nonlinearMeasured ? p.nonlinear_mps : 0.0);
+    p.rampRate_mps2 = number("ramp_rate_mps2", 0.0);
+    p.fold_mps = number("fold_speed_mps", 0.0);
+    p.foldAmplitude_m = number("fold_amplitude_m", 0.0);
+    p.foldConfirmed = static_cast<int>(number("fold_confirmed", -1));
+    p.confirmAmplitude_m = number("fold_check_amplitude_m", 0.0);
     return p;
 }
 
@@ -264,7 +270,7 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
                 formatNumber("%.0f", kCheck_s) + " s " + mm(above) + " at " +
                 mps(b.fold_mps + kAbove_mps) + (holds ? "" : " (less than half)") + ", " +
                 (why.empty() ? mm(below) : why) + " at " + mps(b.fold_mps - kBelow_mps) +
-                (dies ? "" : " (not below a quarter)") +
+                (dies || !why.empty() ? "" : " (not below a quarter)") +
                 "; no nonlinear critical speed by continuation");
             return;
         }
@@ -353,19 +359,16 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
 }  // namespace
 
 std::vector<std::string> sweepColumns() {
-    return {"radius_m",
-            "superelevation_deg",
-            "linear_critical_speed_mps",
-            "linear_frequency_Hz",
-            "nonlinear_critical_speed_mps",
-            "below_threshold_speed_mps",
-            "nonlinear_measured",  // 1 measured collapse, 0 taken as the linear (supercritical)
+    return {"radius_m", "superelevation_deg", "linear_critical_speed_mps", "linear_frequency_Hz",
+            "nonlinear_critical_speed_mps", "below_threshold_speed_mps",
+            "nonlinear_measured",  // 1 measured (collapse or fold), 0 taken as the linear
             "bifurcation_code",    // 1 subcritical, 2 supercritical, 0 unknown
             "start_speed_mps",
             "ramp_collapse_speed_mps",  // the ramp's collapse (both methods)
             "ramp_rate_mps2",
             "fold_speed_mps",  // continuation: the fold of the hunting cycle
-            "fold_confirmed",  // 1: the full model keeps the cycle 0.35 m/s above the fold
+            "fold_confirmed",  // 1: the full model keeps the cycle 0.35 m/s above the fold and
+                               // loses it 0.5 m/s below (sweep.h)
             "fold_amplitude_m",
             "fold_check_amplitude_m",  // after 20 s at 0.35 m/s above the fold
             "continuation",            // 1: nonlinear_critical_speed_mps is the fold, 0: the ramp's
@@ -484,7 +487,8 @@ std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs,
         writeFileAtomically(pointFile(outDir, R), toJson(p).dump(2) + "\n");
         // a continuation point's diagram folder goes with it
         const std::string diagram = pointDir(from[R], R);
-        if (fs::is_directory(diagram) && fs::absolute(from[R]) != fs::absolute(outDir)) {
+        std::error_code same;
+        if (fs::is_directory(diagram) && !fs::equivalent(from[R], outDir, same)) {
             fs::remove_all(pointDir(outDir, R), ec);
             fs::copy(diagram, pointDir(outDir, R), fs::copy_options::recursive, ec);
             if (ec) {

@@ -16,7 +16,9 @@
 ///   above the fold must keep at least half the fold's amplitude and 20 s at 0.5 m/s below it
 ///   must leave less than a quarter (fold_confirmed 1); a branch that ends at the Hopf point is
 ///   supercritical only if its last orbit of a tenth of the first one's amplitude decays (to less
-///   than a quarter) in 20 s at 0.5 m/s below the Hopf point. An unconfirmed fold is written as
+///   than a quarter) in 20 s at 0.5 m/s below the Hopf point. A confirmed fold above the linear
+///   critical speed (measured at R = 2600, 2700 m) gives the linear one, taken (nonlinear_measured
+///   0). An unconfirmed fold is written as
 ///   fold_speed_mps with fold_confirmed 0; such points have no nonlinear critical speed and no
 ///   bifurcation type (the message says why).
 ///
