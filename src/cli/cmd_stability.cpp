@@ -21,6 +21,7 @@
 #include "bogie/jobs/bifurcation_job.h"
 #include "bogie/jobs/model_registry.h"
 #include "bogie/jobs/stability_jobs.h"
+#include "bogie/jobs/sweep.h"
 #include "commands.h"
 #include "progress.h"
 
@@ -255,29 +256,39 @@ int runCritical(const CriticalOptions& o) {
     ModelSetup m = buildModel(s, o.model);
     for (const auto& w : m.warnings) printWarning(w);
     if (o.method == "continuation") {
+        // as a point of `sweep critical-speeds --method continuation` (sweep.h): the ramp, then
+        // the fold continued from the ramp's start state and checked with the full model
         if (!o.nonlinear) throw UsageError("--method continuation: give --nonlinear");
-        BifurcationCliOptions b;
-        static_cast<CommonOptions&>(b) = o;
-        b.fromSpeed = o.startSpeed > 0 ? o.startSpeed : s.analysis.startSpeed_mps.value_or(0);
-        b.threads = o.threads;
-        b.stopAtFold = true;
-        const bool quiet = o.quiet;
-        const BifurcationReport rep =
-            bifurcationDiagram(m, s, o.out, bifurcationOptionsOf(b), [quiet](const std::string& l) {
-                if (!quiet) std::cerr << l << std::endl;
-            });
-        const int rc = printBifurcation(rep, o.out);
-        if (rc != kExitOk) return rc;
-        if (!rep.foldFound) {
-            std::cerr << "error: no fold found: " << rep.stopReason << "\n";
+        if (!o.quiet) std::cerr << "the ramp, then the continuation of its cycle ..." << std::endl;
+        SweepPoint p;
+        criticalSpeedPoint(s, m, "continuation", o.out, o.out + "/bifurcation", o.threads, o.model,
+                           p);
+        writeFileAtomically(o.out + "/critical_speed.json", pointJson(p).dump(2) + "\n");
+        std::printf("linear critical speed: %.2f m/s (%.3f Hz)\n", p.linear_mps,
+                    p.linearFrequency_Hz);
+        if (p.ramp_mps > 0)
+            std::printf(
+                "ramp at %.3g m/s per s from %.2f m/s: the attractor collapses at %.2f m/s\n",
+                p.rampRate_mps2, p.startSpeed_mps, p.ramp_mps);
+        if (p.fold_mps > 0)
+            std::printf(
+                "fold of the hunting cycle: %.2f m/s (cycle %.4f mm), %s by the full model\n",
+                p.fold_mps, p.foldAmplitude_m * 1e3,
+                p.foldConfirmed == 1 ? "confirmed" : "not confirmed");
+        if (!p.message.empty()) std::cout << "note: " << p.message << "\n";
+        std::cout << "results in " << o.out << "/ (critical_speed.json, deceleration.csv, "
+                  << "bifurcation/)\n";
+        if (p.nonlinear_mps <= 0) {
+            std::cerr << "error: no nonlinear critical speed by continuation"
+                      << (p.message.empty() ? std::string() : ": " + p.message) << "\n";
             return kExitSolverFailure;
         }
-        const bool quasiStatic =
-            rep.json.value("reported_branch", std::string()) == "cycle-quasi-static";
         std::printf(
-            "nonlinear critical speed: %.2f m/s (measured: the fold of the hunting "
-            "cycle, by continuation%s)\n",
-            rep.fold_mps, quasiStatic ? ", undamped contact modes quasi-static" : "");
+            "nonlinear critical speed: %.2f m/s %s\n", p.nonlinear_mps,
+            p.nonlinearMeasured
+                ? "(measured: the fold of the hunting cycle, by continuation, checked by "
+                  "the full model)"
+                : "(taken as the linear critical speed: supercritical, or a fold above it)");
         return kExitOk;
     }
     ProgressBar bar("critical-speed", o.quiet);
@@ -345,7 +356,9 @@ void registerStabilityCommands(CLI::App& app, Context& ctx) {
         sub->add_option("--hold-s", o->hold, "time held at each step [s] (default 10)");
         sub->add_option("--method", o->method,
                         "nonlinear critical speed by 'ramp' (speed reduction, default) or "
-                        "'continuation' (the fold of the hunting cycle, as `bogie bifurcation`)")
+                        "'continuation' (the ramp, then the fold of the hunting cycle continued "
+                        "from the ramp's start state, checked by the full model; the diagram in "
+                        "OUT/bifurcation/)")
             ->check(CLI::IsMember({"ramp", "continuation"}));
         sub->add_option("--threads", o->threads,
                         "continuation: models integrating in parallel (default 2)");

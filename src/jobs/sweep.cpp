@@ -34,7 +34,7 @@ std::string pointFile(const std::string& dir, double R) {
     return s.str();
 }
 
-nlohmann::json toJson(const SweepPoint& p) {
+nlohmann::json toJsonImpl(const SweepPoint& p) {
     return {{"radius_m", p.radius_m},
             {"superelevation_deg", p.superelevation_deg},
             {"linear_critical_speed_mps", p.linear_mps},
@@ -172,7 +172,7 @@ constexpr double kAbove_mps = 0.35, kBelow_mps = 0.5, kCheck_s = 20.0;
 // 9.8 Hz flange-contact motion, is not a periodic orbit Newton converges to), it is continued
 // once more from 3 m/s above the ramp's collapse, from the state the ramp reached there (the
 // ramp from its start state, run again to that speed): the attractor the ramp followed.
-void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
+void continuePoint(int threads, const std::string& modelOverride, const Scenario& sc, ModelSetup& m,
                    const CriticalSpeedsReport& rep, const std::string& dir, SweepPoint& p) {
     p.nonlinear_mps = 0;
     p.nonlinearMeasured = false;
@@ -193,8 +193,8 @@ void continuePoint(const SweepSettings& s, const Scenario& sc, ModelSetup& m,
             o.toSpeed_mps = sc.analysis.minSpeed_mps;
         o.stopAtFold = true;
         o.plots = false;
-        o.threads = s.jobs > 1 ? 1 : 2;  // the sweep's jobs share the cores
-        o.modelOverride = s.model;
+        o.threads = threads;
+        o.modelOverride = modelOverride;
         o.startState = y;
         std::error_code ec;
         std::filesystem::remove_all(dir, ec);  // no orbit files of an earlier diagram
@@ -328,27 +328,10 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
         // is that point's message, not the end of the process (an exception would escape the
         // worker thread)
         const Scenario sc = loadScenario(s.scenarioPath, sets);
-        p.superelevation_deg = sc.superelevation_deg;
         ModelSetup m = buildModel(sc, s.model);
-        p.model = m.kind;
-        const CriticalSpeedsReport rep = criticalSpeeds(m, sc, "", true, true);
-        p.linear_mps = rep.linearFound ? rep.linearSpeed_mps : 0;
-        p.linearFrequency_Hz = rep.linearFound ? rep.linearFrequency_Hz : 0;
-        p.nonlinear_mps = rep.nonlinearFound ? rep.nonlinearSpeed_mps : 0;
-        p.nonlinearMeasured = rep.nonlinearFound && rep.nonlinearMeasured;
-        p.belowThreshold_mps =
-            rep.json.contains("nonlinear") &&
-                    rep.json["nonlinear"].contains("below_threshold_speed_mps")
-                ? rep.json["nonlinear"]["below_threshold_speed_mps"].get<double>()
-                : 0.0;
-        p.startSpeed_mps = rep.json.contains("nonlinear")
-                               ? rep.json["nonlinear"]["start_speed_mps"].get<double>()
-                               : 0.0;
-        p.bifurcation = rep.bifurcation;
-        p.message = rep.nonlinearMessage;
-        p.ramp_mps = p.nonlinearMeasured ? p.nonlinear_mps : 0;
-        p.rampRate_mps2 = rep.rampRate_mps2;
-        if (s.method == "continuation") continuePoint(s, sc, m, rep, pointDir(s.outDir, R), p);
+        // the sweep's jobs share the cores: one thread for a continuation's workers each
+        criticalSpeedPoint(sc, m, s.method, "", pointDir(s.outDir, R), s.jobs > 1 ? 1 : 2, s.model,
+                           p);
     } catch (const std::exception& e) {
         p.message = p.message.empty() ? e.what() : p.message + "; then: " + e.what();
     }
@@ -357,6 +340,33 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
 }
 
 }  // namespace
+
+nlohmann::json pointJson(const SweepPoint& p) { return toJsonImpl(p); }
+
+void criticalSpeedPoint(const Scenario& sc, ModelSetup& m, const std::string& method,
+                        const std::string& rampDir, const std::string& diagramDir, int threads,
+                        const std::string& modelOverride, SweepPoint& p) {
+    p.method = method;
+    p.superelevation_deg = sc.superelevation_deg;
+    p.model = m.kind;
+    const CriticalSpeedsReport rep = criticalSpeeds(m, sc, rampDir, true, true);
+    p.linear_mps = rep.linearFound ? rep.linearSpeed_mps : 0;
+    p.linearFrequency_Hz = rep.linearFound ? rep.linearFrequency_Hz : 0;
+    p.nonlinear_mps = rep.nonlinearFound ? rep.nonlinearSpeed_mps : 0;
+    p.nonlinearMeasured = rep.nonlinearFound && rep.nonlinearMeasured;
+    p.belowThreshold_mps = rep.json.contains("nonlinear") &&
+                                   rep.json["nonlinear"].contains("below_threshold_speed_mps")
+                               ? rep.json["nonlinear"]["below_threshold_speed_mps"].get<double>()
+                               : 0.0;
+    p.startSpeed_mps = rep.json.contains("nonlinear")
+                           ? rep.json["nonlinear"]["start_speed_mps"].get<double>()
+                           : 0.0;
+    p.bifurcation = rep.bifurcation;
+    p.message = rep.nonlinearMessage;
+    p.ramp_mps = p.nonlinearMeasured ? p.nonlinear_mps : 0;
+    p.rampRate_mps2 = rep.rampRate_mps2;
+    if (method == "continuation") continuePoint(threads, modelOverride, sc, m, rep, diagramDir, p);
+}
 
 std::vector<std::string> sweepColumns() {
     return {"radius_m", "superelevation_deg", "linear_critical_speed_mps", "linear_frequency_Hz",
@@ -438,7 +448,7 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
             const std::size_t i = next++;
             if (i >= todo.size()) return;
             const SweepPoint p = computePoint(s, todo[i]);
-            writeFileAtomically(pointFile(s.outDir, p.radius_m), toJson(p).dump(2) + "\n");
+            writeFileAtomically(pointFile(s.outDir, p.radius_m), toJsonImpl(p).dump(2) + "\n");
             std::lock_guard<std::mutex> lock(mutex);
             done[p.radius_m] = p;
             writeCsv(s.outDir, done);
@@ -484,7 +494,7 @@ std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs,
     std::error_code ec;
     fs::create_directories(outDir + "/points", ec);
     for (const auto& [R, p] : all) {
-        writeFileAtomically(pointFile(outDir, R), toJson(p).dump(2) + "\n");
+        writeFileAtomically(pointFile(outDir, R), toJsonImpl(p).dump(2) + "\n");
         // a continuation point's diagram folder goes with it
         const std::string diagram = pointDir(from[R], R);
         std::error_code same;

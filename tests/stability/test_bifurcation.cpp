@@ -297,6 +297,36 @@ TEST(BifurcationCli, SweepByContinuationGivesTheFoldAtEachRadius) {
     EXPECT_NEAR(t.number(0, "fold_speed_mps"), 52.51, 0.2);  // R = 900 m, after the restart
 }
 
+// `critical-speed --nonlinear --method continuation` is one point of the continuation sweep for
+// the scenario as given: at R = 2000 m the checked fold (48.69 m/s, inside the step protocol's
+// 48-49 m/s bracket), not the ramp's collapse (47.69 m/s), is its last line. About 40 s.
+TEST(BifurcationCli, CriticalSpeedByContinuationIsTheCheckedFold) {
+    bogie::test::TempDir d;
+    std::string out;
+    ASSERT_EQ(
+        bogie::test::runCommand(std::string(BOGIE_EXE) +
+                                    " critical-speed " BOGIE_SOURCE_DIR
+                                    "/examples/scenarios/fig5-21-sweep.yaml --set "
+                                    "track.radius_m=2000 --nonlinear --method continuation -q "
+                                    "--no-plots --out " +
+                                    d.path(),
+                                out),
+        0)
+        << out;
+    const nlohmann::json j =
+        nlohmann::json::parse(bogie::test::readFile(d.path() + "/critical_speed.json"));
+    const double fold = j.at("fold_speed_mps").get<double>();
+    EXPECT_EQ(j.at("fold_confirmed").get<int>(), 1);
+    EXPECT_EQ(j.at("nonlinear_critical_speed_mps").get<double>(), fold);
+    EXPECT_GT(fold, 48.0);
+    EXPECT_LT(fold, 49.0);
+    EXPECT_LT(j.at("ramp_collapse_speed_mps").get<double>(), fold);
+    char last[160];
+    std::snprintf(last, sizeof last, "nonlinear critical speed: %.2f m/s (measured: the fold",
+                  fold);
+    EXPECT_THAT(out, HasSubstr(last));
+}
+
 TEST(BifurcationCli, NoCycleAtTheStartSpeedIsASolverFailure) {
     bogie::test::TempDir d;
     std::string out;

@@ -29,8 +29,11 @@
 /// DIR/critical_speeds.csv (one row per radius, sorted) is rewritten atomically after every point.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "bogie/jobs/model_registry.h"
 
 namespace bogie {
 
@@ -66,8 +69,20 @@ struct SweepPoint {
     std::string model;  ///< the model that computed it ("" in points of old sweeps)
 };
 
+/// A point as its points/R<radius>.json holds it.
+nlohmann::json pointJson(const SweepPoint& p);
+
 /// Column names of critical_speeds.csv.
 std::vector<std::string> sweepColumns();
+
+/// One point as the sweep computes it, for the scenario as given (its radius, straight track too):
+/// the linear critical speed, the ramp (its files in rampDir; "" for none) and, with method
+/// "continuation", the fold continued from the ramp's start and checked with the full model (the
+/// diagram in diagramDir, which is emptied first; `threads` workers). Fills p (not radius_m,
+/// wall_s); throws what criticalSpeeds throws (bad input).
+void criticalSpeedPoint(const Scenario& sc, ModelSetup& m, const std::string& method,
+                        const std::string& rampDir, const std::string& diagramDir, int threads,
+                        const std::string& modelOverride, SweepPoint& p);
 
 /// Runs the sweep; `report` is called (under a lock) after every finished point with
 /// (point, done, total). Returns all points of this shard (finished earlier or now).
