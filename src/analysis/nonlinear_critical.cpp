@@ -158,6 +158,22 @@ NonlinearCriticalResult findNonlinearCriticalSpeed(BogieModel& model, TimeIntegr
     return r;
 }
 
+SimulationResult rampToSpeed(BogieModel& model, TimeIntegrator& integrator,
+                             const OperatingPoint& start, double rate_mps2, const StateVector& y,
+                             double to_mps, double outputStep_s) {
+    const double t_s = std::abs(to_mps - start.speed_mps) / std::abs(rate_mps2);
+    if (!(t_s > 0)) {
+        SimulationResult r;
+        r.finalState = y;
+        return r;
+    }
+    OperatingProgram ramp;
+    ramp.start = start;
+    ramp.speedRate_mps2 = (to_mps < start.speed_mps ? -1.0 : 1.0) * std::abs(rate_mps2);
+    model.setProgram(ramp);
+    return runSimulation(model, integrator, 0.0, y, t_s, outputStep_s, nullptr);
+}
+
 std::vector<StepResult> runStepProtocol(BogieModel& model, TimeIntegrator& integrator,
                                         const StateVector& y0, const OperatingPoint& base,
                                         const std::vector<double>& speeds, double hold_s,

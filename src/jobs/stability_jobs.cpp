@@ -629,18 +629,10 @@ CriticalSpeedsReport criticalSpeeds(ModelSetup& m, const Scenario& s, const std:
     }
     // Step protocol (report Fig. 5.27-5.30).
     if (!s.analysis.steps_mps.empty()) {
-        const double v0 = s.analysis.steps_mps.front();
-        OperatingProgram ramp;
-        ramp.start = ns.start;
-        ramp.speedRate_mps2 = v0 < ns.start.speed_mps ? ns.rate_mps2 : -ns.rate_mps2;
-        m.model->setProgram(ramp);
-        const double tRamp = std::abs((v0 - ns.start.speed_mps) / ns.rate_mps2);
-        StateVector y = nl.stateAtStart;
-        if (tRamp > 0) {
-            const SimulationResult r =
-                runSimulation(*m.model, *m.integrator, 0.0, y, tRamp, ns.outputStep_s, nullptr);
-            y = r.finalState;
-        }
+        const StateVector y =
+            rampToSpeed(*m.model, *m.integrator, ns.start, ns.rate_mps2, nl.stateAtStart,
+                        s.analysis.steps_mps.front(), ns.outputStep_s)
+                .finalState;
         std::unique_ptr<WheelsetWriter> sw;
         BogieModel* model = m.model.get();
         if (!dir.empty()) {

@@ -34,30 +34,6 @@ std::string pointFile(const std::string& dir, double R) {
     return s.str();
 }
 
-nlohmann::json toJsonImpl(const SweepPoint& p) {
-    return {{"radius_m", p.radius_m},
-            {"superelevation_deg", p.superelevation_deg},
-            {"linear_critical_speed_mps", p.linear_mps},
-            {"linear_frequency_Hz", p.linearFrequency_Hz},
-            {"nonlinear_critical_speed_mps", p.nonlinear_mps},
-            {"nonlinear_measured", p.nonlinearMeasured},
-            {"below_threshold_speed_mps", p.belowThreshold_mps},
-            {"start_speed_mps", p.startSpeed_mps},
-            {"bifurcation", p.bifurcation},
-            {"message", p.message},
-            {"wall_time_s", p.wall_s},
-            {"model", p.model},
-            {"method", p.method},
-            {"ramp_collapse_speed_mps", p.ramp_mps},
-            {"ramp_rate_mps2", p.rampRate_mps2},
-            {"fold_speed_mps", p.fold_mps},
-            {"fold_amplitude_m", p.foldAmplitude_m},
-            {"fold_confirmed", p.foldConfirmed},
-            // NaN (the check's run derailed or failed) as 0: JSON has no NaN
-            {"fold_check_amplitude_m",
-             std::isfinite(p.confirmAmplitude_m) ? p.confirmAmplitude_m : 0.0}};
-}
-
 SweepPoint fromJson(const nlohmann::json& j) {
     SweepPoint p;
     p.radius_m = j.at("radius_m");
@@ -150,9 +126,8 @@ double amplitudeAfter(ModelSetup& m, const Scenario& sc, const StateVector& y, d
         why = r.derailed ? "derailed: " + r.derailmentMessage : "solver failed: " + r.solverMessage;
         return std::nan("");
     }
-    std::vector<int> lateral;
-    for (const WheelsetInfo& w : m.model->layout().wheelsets) lateral.push_back(w.lateral);
-    return huntingAmplitude(rec, 1.0, lateral);
+    // every wheelset's lateral (a detector without a chosen coordinate), as the fold's amplitude
+    return huntingAmplitude(rec, 1.0, HuntingDetector().watched(m.model->layout()));
 }
 
 std::string mm(double v_m) { return formatNumber("%.4f", v_m * 1e3) + " mm"; }
@@ -214,14 +189,10 @@ void continuePoint(int threads, const std::string& modelOverride, const Scenario
     BifurcationReport b = diagram(rep.rampStartSpeed_mps, rep.rampStartState, failure);
     const double restart = p.ramp_mps + 3.0;
     if (!failure.empty() && p.ramp_mps > 0 && restart < rep.rampStartSpeed_mps - 1.0) {
-        OperatingProgram ramp;
-        ramp.start = sc.program().start;
-        ramp.start.speed_mps = rep.rampStartSpeed_mps;
-        ramp.speedRate_mps2 = rep.rampRate_mps2;
-        m.model->setProgram(ramp);
-        const double t = (restart - rep.rampStartSpeed_mps) / rep.rampRate_mps2;
-        const SimulationResult r = runSimulation(*m.model, *m.integrator, 0.0, rep.rampStartState,
-                                                 t, sc.outputStep_s, nullptr);
+        OperatingPoint start = sc.program().start;
+        start.speed_mps = rep.rampStartSpeed_mps;
+        const SimulationResult r = rampToSpeed(*m.model, *m.integrator, start, rep.rampRate_mps2,
+                                               rep.rampStartState, restart, sc.outputStep_s);
         if (r.derailed || r.solverFailed) {
             p.message = "continuation from " + mps(rep.rampStartSpeed_mps) + ": " + failure +
                         "; the ramp to " + mps(restart) + " for a second start failed: " +
@@ -341,7 +312,29 @@ SweepPoint computePoint(const SweepSettings& s, double R) {
 
 }  // namespace
 
-nlohmann::json pointJson(const SweepPoint& p) { return toJsonImpl(p); }
+nlohmann::json pointJson(const SweepPoint& p) {
+    return {{"radius_m", p.radius_m},
+            {"superelevation_deg", p.superelevation_deg},
+            {"linear_critical_speed_mps", p.linear_mps},
+            {"linear_frequency_Hz", p.linearFrequency_Hz},
+            {"nonlinear_critical_speed_mps", p.nonlinear_mps},
+            {"nonlinear_measured", p.nonlinearMeasured},
+            {"below_threshold_speed_mps", p.belowThreshold_mps},
+            {"start_speed_mps", p.startSpeed_mps},
+            {"bifurcation", p.bifurcation},
+            {"message", p.message},
+            {"wall_time_s", p.wall_s},
+            {"model", p.model},
+            {"method", p.method},
+            {"ramp_collapse_speed_mps", p.ramp_mps},
+            {"ramp_rate_mps2", p.rampRate_mps2},
+            {"fold_speed_mps", p.fold_mps},
+            {"fold_amplitude_m", p.foldAmplitude_m},
+            {"fold_confirmed", p.foldConfirmed},
+            // NaN (the check's run derailed or failed) as 0: JSON has no NaN
+            {"fold_check_amplitude_m",
+             std::isfinite(p.confirmAmplitude_m) ? p.confirmAmplitude_m : 0.0}};
+}
 
 void criticalSpeedPoint(const Scenario& sc, ModelSetup& m, const std::string& method,
                         const std::string& rampDir, const std::string& diagramDir, int threads,
@@ -448,7 +441,7 @@ std::vector<SweepPoint> runCriticalSpeedSweep(
             const std::size_t i = next++;
             if (i >= todo.size()) return;
             const SweepPoint p = computePoint(s, todo[i]);
-            writeFileAtomically(pointFile(s.outDir, p.radius_m), toJsonImpl(p).dump(2) + "\n");
+            writeFileAtomically(pointFile(s.outDir, p.radius_m), pointJson(p).dump(2) + "\n");
             std::lock_guard<std::mutex> lock(mutex);
             done[p.radius_m] = p;
             writeCsv(s.outDir, done);
@@ -494,7 +487,7 @@ std::vector<SweepPoint> mergeSweep(const std::vector<std::string>& dirs,
     std::error_code ec;
     fs::create_directories(outDir + "/points", ec);
     for (const auto& [R, p] : all) {
-        writeFileAtomically(pointFile(outDir, R), toJsonImpl(p).dump(2) + "\n");
+        writeFileAtomically(pointFile(outDir, R), pointJson(p).dump(2) + "\n");
         // a continuation point's diagram folder goes with it
         const std::string diagram = pointDir(from[R], R);
         std::error_code same;

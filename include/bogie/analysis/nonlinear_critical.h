@@ -75,6 +75,13 @@ struct StepResult {
     bool hunting = false;
 };
 
+/// From y at `start` (its speed), the speed changed at |rate_mps2| towards `to_mps` until it is
+/// reached (after |to_mps - start speed| / |rate_mps2| s): finalState is the state there, or the
+/// run says where it derailed or the solver failed. Outputs every outputStep_s, none recorded.
+SimulationResult rampToSpeed(BogieModel& model, TimeIntegrator& integrator,
+                             const OperatingPoint& start, double rate_mps2, const StateVector& y,
+                             double to_mps, double outputStep_s);
+
 /// Holds each speed for hold_s in turn, starting from y0, and reports whether it hunts at the end
 /// of each hold. The observer sees all holds one after the other (time continues).
 std::vector<StepResult> runStepProtocol(BogieModel& model, TimeIntegrator& integrator,
