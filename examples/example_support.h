@@ -50,9 +50,7 @@ inline bogie::Scenario scenario(double speed_mps, double radius_m, double supere
     s.model = "reference";
     s.solver.name = "";
     // The multibody model's own integrator settings (used with MODEL = simbody).
-    s.simbodySolver = bogie::SolverSettings{};
-    s.simbodySolver->name = "rk-merson";
-    s.simbodySolver->rtol = 1e-6;
+    s.simbodySolver = bogie::defaultSimbodySolver();
     return s;
 }
 

@@ -232,11 +232,15 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // scaled residual 3.7e-2, where bdf reaches the fold at 53.60). The workers integrate with
     // CVODE BDF (smoothFlowSolver); the start cycle is simulated with the scenario's solver.
     shootingScenario.solver = smoothFlowSolver(m.kind, shootingScenario.solver);
-    // Simbody's integrators control a relative accuracy only: at the multibody default of 1e-6
-    // the start orbit's Newton stalls at 130 m/s (scaled residual 3.5e-2, measured); the workers
-    // integrate at 1e-8 at most.
-    if (shootingScenario.simbodySolver)
+    // The multibody model's workers likewise integrate with Simbody's RK Merson where the
+    // scenario names an explicit SUNDIALS solver (erk3, its default). Simbody's integrators control
+    // a relative accuracy only: at 1e-6 the start orbit's Newton stalls at 130 m/s (scaled
+    // residual 3.5e-2, measured); the workers integrate at 1e-8 at most.
+    if (shootingScenario.simbodySolver) {
+        shootingScenario.simbodySolver =
+            smoothFlowSolver("simbody", *shootingScenario.simbodySolver);
         shootingScenario.simbodySolver->rtol = std::min(shootingScenario.simbodySolver->rtol, 1e-8);
+    }
     std::vector<ModelSetup> setups;
     for (int k = 0; k < o.threads; ++k)
         setups.push_back(buildModel(shootingScenario, o.modelOverride));

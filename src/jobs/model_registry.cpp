@@ -1,5 +1,7 @@
 #include "bogie/jobs/model_registry.h"
 
+#include <algorithm>
+
 #include "bogie/common/errors.h"
 #include "bogie/common/names.h"
 #include "bogie/common/paths.h"
@@ -35,7 +37,7 @@ const ModelKind& modelKind(const std::string& name) {
 
 nlohmann::json solverJson(const ModelSetup& m) {
     nlohmann::json j = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
-    if (modelKind(m.kind).hasAbsoluteTolerance) {
+    if (m.integrator->hasAbsoluteTolerance()) {
         j["atol"] = m.solver.atol;
         j["rate_scale_per_s"] = m.solver.rateScale_per_s;  // atol of rates: atol x this
     } else {
@@ -89,13 +91,20 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s) {
     if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) s.name = "bdf";
+    if (modelKind == "simbody" && isExplicitSundialsSolver(s.name)) {
+        s.name = "rk-merson";
+        s.rtol = std::min(s.rtol, 1e-6);
+    }
     return s;
 }
 
 TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder) {
     const SolverSettings smooth = smoothFlowSolver(m.kind, m.solver);
     if (smooth.name == m.solver.name) return *m.integrator;
-    holder = makeSundialsIntegrator(*m.model, smooth);
+    if (m.kind == "simbody")
+        holder = makeSimbodyIntegrator(static_cast<MultibodyModel&>(*m.model), smooth);
+    else
+        holder = makeSundialsIntegrator(*m.model, smooth);
     return *holder;
 }
 

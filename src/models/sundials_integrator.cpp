@@ -23,10 +23,23 @@ namespace bogie {
 
 namespace {
 
-// Shared state of the C callbacks: the model, a derailment caught in a callback (exceptions must
+// A vehicle model's own state as the first-order system.
+class ModelOde : public OdeSystem {
+  public:
+    explicit ModelOde(BogieModel& model) : m_model(model) {}
+    const StateLayout& layout() const override { return m_model.layout(); }
+    void rhs(double t, const StateVector& y, StateVector& ydot) override {
+        m_model.rhs(t, y, ydot);
+    }
+
+  private:
+    BogieModel& m_model;
+};
+
+// Shared state of the C callbacks: the system, a derailment caught in a callback (exceptions must
 // not cross the C solver), and the evaluation count.
 struct CallbackData {
-    BogieModel* model = nullptr;
+    OdeSystem* model = nullptr;
     int n = 0;         ///< state size
     StateVector work;  ///< the model's output, allocated once
     StateVector y;     ///< the state the callback hands to the model, allocated once
@@ -116,10 +129,11 @@ std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
 
 class SundialsIntegrator : public TimeIntegrator {
   public:
-    enum class Kind { Sdirk, Esdirk, Bdf, Erk };
+    enum class Kind { Sdirk, Esdirk, Bdf, Erk, Erk3 };
 
-    SundialsIntegrator(BogieModel& model, const SolverSettings& settings, Kind kind)
-        : m_settings(settings), m_kind(kind) {
+    SundialsIntegrator(std::unique_ptr<OdeSystem> owned, OdeSystem& model,
+                       const SolverSettings& settings, Kind kind)
+        : m_owned(std::move(owned)), m_settings(settings), m_kind(kind) {
         m_data.model = &model;
         m_data.n = model.layout().size();
         m_data.work = StateVector::Zero(m_data.n);
@@ -158,6 +172,8 @@ class SundialsIntegrator : public TimeIntegrator {
                 return "bdf (SUNDIALS CVODES, variable-order BDF)";
             case Kind::Erk:
                 return "erk (SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4), explicit)";
+            case Kind::Erk3:
+                return "erk3 (SUNDIALS ARKODE ERKStep, Bogacki-Shampine 3(2), explicit)";
         }
         return "";
     }
@@ -186,7 +202,19 @@ class SundialsIntegrator : public TimeIntegrator {
             m_mem = ERKStepCreate(rhsCallback, t0, m_y, m_ctx);
             flag |= ERKStepSetUserData(m_mem, &m_data);
             flag |= ERKStepSVtolerances(m_mem, m_settings.rtol, m_atol);
-            flag |= ERKStepSetTableNum(m_mem, ARKODE_DORMAND_PRINCE_7_4_5);
+            flag |= ERKStepSetTableNum(m_mem, m_kind == Kind::Erk3 ? ARKODE_BOGACKI_SHAMPINE_4_2_3
+                                                                   : ARKODE_DORMAND_PRINCE_7_4_5);
+            // erk3's outputs between steps: cubic Hermite interpolation from the step ends' states
+            // and derivatives (both at hand: first same as last). erk keeps ARKODE's default
+            // (degree 4 for Dormand-Prince, one more evaluation per step with an output in it):
+            // with degree 3 its outputs move by up to ~1e-9 m, which is enough to change which
+            // 130 m/s cycle the bifurcation job's first orbit lands on (measured).
+            if (m_kind == Kind::Erk3) flag |= ERKStepSetInterpolantDegree(m_mem, 3);
+            // erk3 runs at loose tolerances, where its step sits at the stability limit of the
+            // contact modes: ARKODE's explicit Gustafsson controller (for that regime) rejects
+            // fewer steps there than the default PID one (multibody model, 10 s at 130 m/s:
+            // 2.0 k instead of 2.8 k rejected steps, 12 % fewer evaluations, amplitude alike).
+            if (m_kind == Kind::Erk3) flag |= ERKStepSetAdaptivityMethod(m_mem, 3, 1, 0, nullptr);
             flag |= ERKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
             if (m_settings.maxStep_s > 0) flag |= ERKStepSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= ERKStepSetMaxErrTestFails(m_mem, 20);
@@ -320,7 +348,7 @@ class SundialsIntegrator : public TimeIntegrator {
     }
 
   private:
-    bool explicitKind() const { return m_kind == Kind::Erk; }
+    bool explicitKind() const { return m_kind == Kind::Erk || m_kind == Kind::Erk3; }
 
     void freeMem() {
         if (!m_mem) return;
@@ -334,6 +362,7 @@ class SundialsIntegrator : public TimeIntegrator {
         m_mem = nullptr;
     }
 
+    std::unique_ptr<OdeSystem> m_owned;  ///< the model's own state (else the caller's system)
     SolverSettings m_settings;
     Kind m_kind;
     SUNContext m_ctx = nullptr;
@@ -350,29 +379,44 @@ class SundialsIntegrator : public TimeIntegrator {
 
 }  // namespace
 
-std::vector<std::string> sundialsIntegratorNames() { return {"sdirk", "esdirk", "bdf", "erk"}; }
+std::vector<std::string> sundialsIntegratorNames() {
+    return {"sdirk", "esdirk", "bdf", "erk", "erk3"};
+}
 
-bool isExplicitSundialsSolver(const std::string& name) { return name.empty() || name == "erk"; }
+bool isExplicitSundialsSolver(const std::string& name) {
+    return name.empty() || name == "erk" || name == "erk3";
+}
+
+namespace {
+
+std::unique_ptr<TimeIntegrator> makeSundials(std::unique_ptr<OdeSystem> owned, OdeSystem& system,
+                                             const SolverSettings& settings,
+                                             const std::string& whose) {
+    using K = SundialsIntegrator::Kind;
+    const std::string n = settings.name.empty() ? "erk" : settings.name;
+    const K kind = n == "sdirk"    ? K::Sdirk
+                   : n == "esdirk" ? K::Esdirk
+                   : n == "bdf"    ? K::Bdf
+                   : n == "erk"    ? K::Erk
+                   : n == "erk3"
+                       ? K::Erk3
+                       : throw InputError("solver.name '" + n + "' is not a solver of " + whose +
+                                          " (known: erk, erk3, bdf, sdirk, esdirk)");
+    return std::make_unique<SundialsIntegrator>(std::move(owned), system, settings, kind);
+}
+
+}  // namespace
 
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
                                                        const SolverSettings& settings) {
-    const std::string n = settings.name.empty() ? "erk" : settings.name;
-    if (n == "sdirk") {
-        return std::make_unique<SundialsIntegrator>(model, settings,
-                                                    SundialsIntegrator::Kind::Sdirk);
-    }
-    if (n == "esdirk") {
-        return std::make_unique<SundialsIntegrator>(model, settings,
-                                                    SundialsIntegrator::Kind::Esdirk);
-    }
-    if (n == "bdf") {
-        return std::make_unique<SundialsIntegrator>(model, settings, SundialsIntegrator::Kind::Bdf);
-    }
-    if (n == "erk") {
-        return std::make_unique<SundialsIntegrator>(model, settings, SundialsIntegrator::Kind::Erk);
-    }
-    throw InputError("solver.name '" + n +
-                     "' is not a solver of the reference model (known: erk, bdf, sdirk, esdirk)");
+    auto ode = std::make_unique<ModelOde>(model);
+    OdeSystem& system = *ode;
+    return makeSundials(std::move(ode), system, settings, "the " + model.name() + " model");
+}
+
+std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(OdeSystem& system,
+                                                       const SolverSettings& settings) {
+    return makeSundials(nullptr, system, settings, "SUNDIALS");
 }
 
 }  // namespace bogie

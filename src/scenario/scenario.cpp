@@ -536,9 +536,7 @@ Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::s
     };
     if (const YAML::Node solver = root["solver"]) readSolver(solver, "solver", s.solver);
     if (const YAML::Node solver = root["simbody_solver"]) {
-        s.simbodySolver = SolverSettings{};
-        s.simbodySolver->name = "rk-merson";
-        s.simbodySolver->rtol = 1e-6;
+        s.simbodySolver = defaultSimbodySolver();
         readSolver(solver, "simbody_solver", *s.simbodySolver);
     }
     if (const YAML::Node an = root["analysis"]) {

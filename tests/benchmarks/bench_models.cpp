@@ -1,9 +1,11 @@
 // Both models side by side: simulated seconds per wall second for 10 s of straight track at
 // 130 m/s (hunting) from q1 = 1 mm, report parameters, report-equivalent table, no output files
 // (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS ARKODE ERKStep
-// (Dormand-Prince, the default) and CVODE BDF;
-// multibody: Simbody RK Merson and CPodes (BDF); the full car (models/full-car.urdf, 66 states,
-// DYTSI's parameters, cubic table) from ws1_y = 1 mm. Counter sim_s_per_wall_s.
+// (Dormand-Prince, the default) and CVODE BDF, the argument k giving rtol 1e-k;
+// multibody: ARKODE ERKStep Bogacki-Shampine (erk3, the default: rtol 1e-k, atol 1e-(k+1)) over
+// the Simbody state, Simbody's RK Merson (its former default, rtol 1e-6) and CPodes (BDF); the
+// full car (models/full-car.urdf, 66 states, DYTSI's parameters, cubic table) from ws1_y = 1 mm.
+// Counter sim_s_per_wall_s.
 // BM_Rhs_*: one right-hand side evaluation of each model at a hunting state, its time and the heap
 // allocations it makes (allocs_per_rhs, counted by the operator new of this program). bogie's own
 // code allocates nothing per call (the state vectors are preallocated): the reference model
@@ -82,15 +84,21 @@ void reference(benchmark::State& state, const char* solver) {
 void BM_Reference_ERK(benchmark::State& state) { reference(state, "erk"); }
 void BM_Reference_BDF(benchmark::State& state) { reference(state, "bdf"); }
 
-void multibody(benchmark::State& state, const char* solver) {
-    MultibodyModel model("", params(), table());
-    model.setProgram(hunting());
+// rtol 1e-k (k the benchmark's argument); for erk3 atol 1e-(k+1), as its default pair.
+SolverSettings multibodySolver(benchmark::State& state, const char* solver) {
     SolverSettings s;
     s.name = solver;
     s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-    auto integ = makeSimbodyIntegrator(model, s);
+    if (s.name == "erk3") s.atol = s.rtol / 10;
+    return s;
+}
+void multibody(benchmark::State& state, const char* solver) {
+    MultibodyModel model("", params(), table());
+    model.setProgram(hunting());
+    auto integ = makeSimbodyIntegrator(model, multibodySolver(state, solver));
     run(state, model, *integ);
 }
+void BM_Multibody_ERK3(benchmark::State& state) { multibody(state, "erk3"); }
 void BM_Multibody_RKMerson(benchmark::State& state) { multibody(state, "rk-merson"); }
 void BM_Multibody_CPodes(benchmark::State& state) { multibody(state, "cpodes"); }
 
@@ -102,13 +110,10 @@ MultibodyModel fullCar() {
                           table(), o);
 }
 
-void BM_FullCar_RKMerson(benchmark::State& state) {
+void fullCarRun(benchmark::State& state, const char* solver) {
     MultibodyModel model = fullCar();
     model.setProgram(hunting());
-    SolverSettings s;
-    s.name = "rk-merson";
-    s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-    auto integ = makeSimbodyIntegrator(model, s);
+    auto integ = makeSimbodyIntegrator(model, multibodySolver(state, solver));
     StateVector y0 = StateVector::Zero(model.layout().size());
     y0[model.layout().find("ws1_y")] = 1e-3;
     const double tEnd = 10.0;
@@ -124,6 +129,8 @@ void BM_FullCar_RKMerson(benchmark::State& state) {
     state.counters["sim_s_per_wall_s"] = tEnd / wall;
     state.counters["steps"] = static_cast<double>(steps);
 }
+void BM_FullCar_ERK3(benchmark::State& state) { fullCarRun(state, "erk3"); }
+void BM_FullCar_RKMerson(benchmark::State& state) { fullCarRun(state, "rk-merson"); }
 
 // One right-hand side at a state off the centre (every wheelset 2 mm lateral, 1 mrad yaw).
 void rhsBench(benchmark::State& state, BogieModel& model) {
@@ -165,8 +172,10 @@ void BM_Rhs_FullCar(benchmark::State& state) {
 // Argument: -log10(rtol).
 BENCHMARK(BM_Reference_ERK)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Multibody_ERK3)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_RKMerson)->Arg(6)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_CPodes)->Arg(6)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_FullCar_ERK3)->Arg(5)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_FullCar_RKMerson)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Rhs_Reference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Rhs_Multibody)->Unit(benchmark::kMicrosecond);

@@ -4,7 +4,7 @@
 //  tests/data/hunting-130mps-state.csv,
 //    outputs every 1 ms kept in memory; q1's amplitude (half peak-to-peak) and frequency (zero
 //    crossings) over the last 2 s. Error against the same model at rtol 1e-10 (reference model,
-//    atol 1e-12) or 1e-9 (multibody: Simbody's error control has no atol).
+//    atol 1e-12) or 1e-9 (multibody, Simbody's RK Merson: its error control has no atol).
 //  - The nonlinear critical speed, short variant: from the 60 m/s limit cycle
 //    (tests/data/hunting-60mps-state.csv), 3 s held, then -0.5 m/s per s until the attractor
 //    collapses (near 52 m/s). Error against the same tight-tolerance run.
@@ -142,7 +142,11 @@ std::vector<Config> configs() {
         for (double rtol : {1e-5, 1e-6, 1e-7, 1e-8})
             v.push_back({"reference", "erk", rtol, atol, 100});
     for (double rtol : {1e-6, 1e-8}) v.push_back({"reference", "erk", rtol, 1e-9, 1});
+    for (double rtol : {1e-5, 1e-6, 1e-7}) v.push_back({"reference", "erk3", rtol, rtol / 10, 100});
     v.push_back({"multibody", "rk-merson", 1e-9, 1e-9, 1, true});
+    for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7})
+        v.push_back({"multibody", "erk3", rtol, rtol / 10, 100});
+    for (double rtol : {1e-5, 1e-7}) v.push_back({"multibody", "erk", rtol, rtol / 100, 100});
     for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7})
         v.push_back({"multibody", "rk-merson", rtol, 1e-9, 1});
     for (double rtol : {1e-4, 1e-5, 1e-6}) v.push_back({"multibody", "rk3", rtol, 1e-9, 1});
@@ -160,7 +164,10 @@ std::vector<Config> nonlinearConfigs() {
             {"reference", "erk", 1e-8, 1e-9, 100},
             {"reference", "erk", 1e-6, 1e-9, 100},
             {"reference", "erk", 1e-6, 1e-8, 100},
+            {"reference", "erk3", 1e-6, 1e-7, 100},
             {"multibody", "rk-merson", 1e-8, 1e-9, 1, true},
+            {"multibody", "erk3", 1e-5, 1e-6, 100},
+            {"multibody", "erk3", 1e-6, 1e-7, 100},
             {"multibody", "rk-merson", 1e-6, 1e-9, 1},
             {"multibody", "rk-merson", 1e-5, 1e-9, 1},
             {"multibody", "rk-merson", 1e-4, 1e-9, 1}};
@@ -200,22 +207,33 @@ void writeOutputs(const std::string& dir) {
         }
     }
     if (!gnuplotAvailable()) return;
-    // one series per model, solver and rate scale: the points of its tolerances
+    // one series per model, solver and rate scale: the points of its tolerances (atol fixed, or
+    // a fixed fraction of rtol: erk3's rtol / 10, the multibody model's erk rtol / 100)
     std::vector<PlotSeries> amp, freq, crit;
-    auto seriesName = [](const Config& c) {
+    auto atolPerRtol = [](const Config& c) {
+        if (c.solver == "erk3") return 0.1;
+        if (c.solver == "erk" && c.model == "multibody") return 0.01;
+        return 0.0;
+    };
+    auto seriesName = [&](const Config& c) {
+        const double k = atolPerRtol(c);
         return c.model + " " + c.solver +
                (c.rateScale != 1 ? " rate x" + std::to_string(static_cast<int>(c.rateScale))
                                  : std::string()) +
-               (c.model == "reference" && !c.truth && c.atol != 1e-9 ? " atol 1e-8"
-                                                                     : std::string()) +
+               (k > 0 ? (k == 0.1 ? " atol rtol/10" : " atol rtol/100")
+                : c.model == "reference" && !c.truth && c.atol != 1e-9 ? " atol 1e-8"
+                                                                       : "") +
                (c.truth ? " (tight: the reference)" : "");
     };
-    auto selectOf = [](const std::string& study, const Config& c) {
+    auto selectOf = [&](const std::string& study, const Config& c) {
         char rs[32], at[32];
         std::snprintf(rs, sizeof rs, "%g", c.rateScale);
         std::snprintf(at, sizeof at, "%g", c.atol);
+        const double k = atolPerRtol(c);
+        const std::string atolTest = k > 0 ? "abs($6 / ($5 * " + std::to_string(k) + ") - 1) < 1e-6"
+                                           : "abs($6 / " + std::string(at) + " - 1) < 1e-6";
         return "(strcol(1) eq '" + study + "' && strcol(2) eq '" + c.model + "' && strcol(3) eq '" +
-               c.solver + "' && abs($7 - " + rs + ") < 1e-9 && abs($6 / " + at + " - 1) < 1e-6" +
+               c.solver + "' && abs($7 - " + rs + ") < 1e-9 && " + atolTest +
                (c.truth ? " && $16 == 1" : " && $16 == 0") + ")";
     };
     for (const Config& c : configs()) {
@@ -227,7 +245,8 @@ void writeOutputs(const std::string& dir) {
         const std::string select = selectOf("cycle", c);
         // the explicit solver's series drawn with squares and thicker lines (more series than
         // gnuplot has colours)
-        const std::string style = c.solver == "erk" ? "linespoints pt 5 lw 2" : "linespoints pt 7";
+        const std::string style =
+            c.solver == "erk" || c.solver == "erk3" ? "linespoints pt 5 lw 2" : "linespoints pt 7";
         amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, style});
         freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, style});
     }
@@ -239,9 +258,9 @@ void writeOutputs(const std::string& dir) {
         for (const auto& x : crit) seen = seen || x.title == name;
         if (seen) continue;
         crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", name,
-                        c.truth             ? "points pt 6 ps 2"
-                        : c.solver == "erk" ? "linespoints pt 5 lw 2"
-                                            : "linespoints pt 7"});
+                        c.truth                                   ? "points pt 6 ps 2"
+                        : c.solver == "erk" || c.solver == "erk3" ? "linespoints pt 5 lw 2"
+                                                                  : "linespoints pt 7"});
     }
     const std::string logs = "set logscale xy\nset format y '%.0e'\nset datafile missing 'nan'\n";
     linePlot(dir + "/work_precision_cycle.png",

@@ -22,9 +22,10 @@ const std::string kStraight = BOGIE_SOURCE_DIR "/examples/scenarios/straight.yam
 // the scenario's initial state (q1 = 1 mm), final_state.csv is the last row of states.csv, the
 // normal forces at t = 0 carry the static axle load (each wheel N0 = 66.7 kN within 1 %: the
 // wheelset then starts 1 mm off centre, the table's N changes by 0.2 % there), and run.json
-// records the solver settings that ran (simbody_solver for the multibody model: rk-merson at
-// 1e-6, not the reference model's rtol 1e-8 / atol 1e-9) and the number of right-hand-side
-// evaluations (at least one per step: RK Merson takes 4-5 per step).
+// records the solver settings that ran (simbody_solver for the multibody model: erk3 at rtol 1e-5,
+// atol 1e-6, not the reference model's rtol 1e-8 / atol 1e-9) and the number of right-hand-side
+// evaluations (Bogacki-Shampine: 3 per accepted step, first same as last, plus the rejected
+// steps'; at least 3 per step).
 TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
     bogie::test::TempDir d;
     std::string out;
@@ -34,7 +35,7 @@ TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
               0)
         << out;
     EXPECT_THAT(out, HasSubstr("model: simbody"));
-    EXPECT_THAT(out, HasSubstr("solver: simbody-rk-merson"));
+    EXPECT_THAT(out, HasSubstr("solver: simbody-erk3"));
     ASSERT_EQ(runCommand(kExe + " simulate " + kStraight + " --out " + d.file("ref") +
                              " --model reference --set end_time_s=0.2 --set solver.name=bdf -q",
                          out),
@@ -72,10 +73,10 @@ TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
     }
     const auto run = nlohmann::json::parse(bogie::test::readFile(d.file("mb/run.json")));
     EXPECT_EQ(run["model"], "simbody");
-    EXPECT_EQ(run["solver"]["name"], "simbody-rk-merson");
-    EXPECT_EQ(run["solver"]["rtol"].get<double>(), 1e-6);
-    EXPECT_FALSE(run["solver"].contains("atol"));
-    EXPECT_GE(run["rhs_evaluations"].get<long>(), 4 * run["steps"].get<long>());
+    EXPECT_EQ(run["solver"]["name"], "simbody-erk3");
+    EXPECT_EQ(run["solver"]["rtol"].get<double>(), 1e-5);
+    EXPECT_EQ(run["solver"]["atol"].get<double>(), 1e-6);
+    EXPECT_GE(run["rhs_evaluations"].get<long>(), 3 * run["steps"].get<long>());
     const auto rr = nlohmann::json::parse(bogie::test::readFile(d.file("ref/run.json")));
     EXPECT_THAT(rr["solver"]["name"].get<std::string>(), HasSubstr("bdf"));
     EXPECT_EQ(rr["solver"]["rtol"].get<double>(), 1e-8);

@@ -207,6 +207,115 @@ TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccurac
     EXPECT_LT(worst / amplitude, 1e-3);
 }
 
+// The default solver, erk3 (ARKODE's explicit Bogacki-Shampine 3(2) with Simbody as its
+// right-hand side: rtol 1e-5, atol 1e-6 m, rates x 100 1/s, each spin speed carried as its
+// perturbation from rolling), against Simbody's RK Merson at rtol 1e-8 on the hunting cycle at
+// 130 m/s (2 s from tests/data/hunting-130mps-state.csv, outputs every 1 ms): q1's amplitude
+// (half peak-to-peak) within 0.2 % and its frequency within 0.1 % (the accuracy aimed at for the
+// defaults; measured 4e-5 and 3e-5), q1 within 1 % of the amplitude at every output (the phase
+// drift of 2 s; measured 1.8e-3), the spin angles integrated along with the rest (within 1 mrad
+// after 2 s, of about 570 rad), the energy of the two output states within 1e-5.
+TEST(MultibodyContact, DefaultSolverAgreesWithTightRungeKuttaMersonOnTheHuntingCycle) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(130));
+    const StateVector y0 =
+        readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv", mb.layout());
+    struct Out {
+        std::unique_ptr<test::Run> run;
+        std::vector<std::pair<std::string, double>> extras;
+        double energy = 0;
+        long steps = 0;
+    };
+    auto run = [&](const SolverSettings& s) {
+        auto integ = makeSimbodyIntegrator(mb, s);
+        Out o;
+        o.run = simulate(mb, *integ, y0, 2.0, 1e-3);
+        EXPECT_FALSE(o.run->result.solverFailed || o.run->result.derailed);
+        o.extras = integ->extraOutputs();
+        o.energy = dynamic_cast<SimbodyTimeIntegrator&>(*integ).energy();
+        o.steps = integ->stats().steps;
+        return o;
+    };
+    const Out fast = run(defaultSimbodySolver());
+    const Out tight = run(solver("rk-merson", 1e-8));
+    ASSERT_EQ(fast.run->rec.t.size(), tight.run->rec.t.size());
+    const auto a = fast.run->rec.series(st::q1), b = tight.run->rec.series(st::q1);
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = maxAbs(worst, a[i] - b[i]);
+    const double Aa = fast.run->amplitude(st::q1, 0.0, 2.0);
+    const double Ab = tight.run->amplitude(st::q1, 0.0, 2.0);
+    const double fa = fast.run->frequency(st::q1, 2.0), fb = tight.run->frequency(st::q1, 2.0);
+    std::printf(
+        "erk3 (defaults, %ld steps) against RK Merson at 1e-8 (%ld steps), 2 s at 130 m/s: q1 "
+        "amplitude %.5f against %.5f mm, frequency %.5f against %.5f Hz, every output within "
+        "%.3g of the amplitude\n",
+        fast.steps, tight.steps, Aa * 1e3, Ab * 1e3, fa, fb, worst / Ab);
+    EXPECT_GT(Ab, 4e-3);  // on the cycle
+    EXPECT_NEAR(Aa / Ab, 1.0, 2e-3);
+    EXPECT_NEAR(fa / fb, 1.0, 1e-3);
+    EXPECT_LT(worst / Ab, 1e-2);
+    ASSERT_EQ(fast.extras.size(), 2u);
+    ASSERT_EQ(tight.extras.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(fast.extras[k].first, tight.extras[k].first);
+        EXPECT_GT(std::fabs(tight.extras[k].second), 500.0) << tight.extras[k].first;
+        EXPECT_NEAR(fast.extras[k].second, tight.extras[k].second, 1e-3) << fast.extras[k].first;
+    }
+    EXPECT_NEAR(fast.energy / tight.energy, 1.0, 1e-5)
+        << fast.energy << " J against " << tight.energy << " J";
+}
+
+// During a speed ramp the default solver carries each spin speed as beta = u - V(t)/r0, so its
+// derivative takes -dV/dt / r0: 2 s from the 60 m/s limit cycle
+// (tests/data/hunting-60mps-state.csv, flange contact) braking at 2 m/s per s, against Simbody's RK
+// Merson at rtol 1e-8 (which integrates u itself): the mean of each spin perturbation over the 2 s
+// within 1e-3 rad/s of RK Merson's (measured 5e-5; without the -dV/dt / r0 term, which the
+// longitudinal creep forces then balance at an offset, 1.5e-2 and 8e-3 rad/s, and q1 3.3 % off), q1
+// within 1 % of its amplitude at every output (measured 3.8e-3: the phase drift of 2 s of
+// flange-contact hunting; pointwise the spin perturbations' spikes at each flange contact differ by
+// up to 2 % of their range for that reason).
+TEST(MultibodyContact, DefaultSolverFollowsASpeedRampLikeRungeKuttaMerson) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    OperatingProgram p = program(60);
+    p.speedRate_mps2 = -2;
+    mb.setProgram(p);
+    const StateVector y0 =
+        readStateFile(BOGIE_TEST_DIR "/data/hunting-60mps-state.csv", mb.layout());
+    auto run = [&](const SolverSettings& s) {
+        auto integ = makeSimbodyIntegrator(mb, s);
+        auto r = simulate(mb, *integ, y0, 2.0, 1e-3);
+        EXPECT_FALSE(r->result.solverFailed || r->result.derailed);
+        return r;
+    };
+    const auto fast = run(defaultSimbodySolver());
+    const auto tight = run(solver("rk-merson", 1e-8));
+    ASSERT_EQ(fast->rec.t.size(), tight->rec.t.size());
+    double worstQ1 = 0, amplitude = 0;
+    for (std::size_t i = 0; i < fast->rec.t.size(); ++i) {
+        worstQ1 = maxAbs(worstQ1, fast->rec.y[i][st::q1] - tight->rec.y[i][st::q1]);
+        amplitude = maxAbs(amplitude, tight->rec.y[i][st::q1]);
+    }
+    auto mean = [](const std::vector<double>& v) {
+        double sum = 0;
+        for (double x : v) sum += x;
+        return sum / static_cast<double>(v.size());
+    };
+    for (const char* name : {"beta_f", "beta_r"}) {
+        const int b = mb.layout().find(name);
+        ASSERT_GE(b, 0) << name;
+        const double mf = mean(fast->rec.series(b)), mt = mean(tight->rec.series(b));
+        std::printf(
+            "braking from 60 m/s at 2 m/s per s, mean %s over 2 s: erk3 %.5f, RK Merson "
+            "1e-8 %.5f rad/s\n",
+            name, mf, mt);
+        EXPECT_NEAR(mf, mt, 1e-3) << name;
+    }
+    std::printf("q1 within %.3g of its amplitude (%.3f mm)\n", worstQ1 / amplitude,
+                amplitude * 1e3);
+    EXPECT_GT(amplitude, 1e-3);  // hunting
+    EXPECT_LT(worstQ1 / amplitude, 1e-2);
+}
+
 // A model whose program changes must forget what its track frames cached for the earlier one
 // (OffsetMotion keeps its last three poses by time; `bogie equilibrium --sweep` reuses one model
 // for every radius): after R = 600 m, the right-hand side at R = 1000 m is a fresh model's, bit

@@ -6,8 +6,9 @@
 ///
 /// - "reference": the report's hand-derived equations (ReferenceModel), SUNDIALS integrators;
 /// - "simbody":   the multibody model of a model file (MultibodyModel, default
-///                models/cooperrider.urdf), Simbody integrators; reads `simbody_solver` if the
-///                scenario has one, else `solver`.
+///                models/cooperrider.urdf), Simbody as the right-hand side of SUNDIALS' explicit
+///                solvers (erk3, the default) or Simbody's integrators; reads `simbody_solver` if
+///                the scenario has one, else `solver`.
 
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -40,7 +41,8 @@ struct ModelKind {
     std::string name;
     std::string description;
     bool readsModelFile = false;
-    /// Its integrators take an absolute tolerance (SUNDIALS) or only a relative accuracy (Simbody).
+    /// The integrators of its smooth flows (smoothFlowSolver: the bifurcation job's shooting) take
+    /// an absolute tolerance (SUNDIALS) or only a relative accuracy (Simbody's RK Merson).
     bool hasAbsoluteTolerance = true;
 };
 
@@ -51,8 +53,8 @@ std::vector<std::string> modelNames();
 /// @throws InputError naming the unknown kind and the known ones.
 const ModelKind& modelKind(const std::string& name);
 
-/// The settings the integrator runs with, as run.json records them (the multibody model's
-/// Simbody integrators control the error with one relative accuracy and have no absolute one).
+/// The settings the integrator runs with, as run.json records them (Simbody's own integrators
+/// control the error with one relative accuracy and have no absolute one).
 nlohmann::json solverJson(const ModelSetup& m);
 
 /// What run.json records of a run's set-up: bogie's version, the scenario (file, name, the
@@ -63,13 +65,14 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 
 /// The solver for flows that must be smooth functions of their start state (the settling run that
 /// seeds Newton for an equilibrium, the bifurcation job's shooting flows and orbit recordings):
-/// `s` itself, except for the reference model's explicit solver (erk, the default), whose
-/// stability-limited step-size control makes them rough (README "The reference model"); then
-/// CVODE BDF at the same tolerances.
+/// `s` itself, except for the explicit SUNDIALS solvers (erk, erk3: the defaults of the
+/// reference and the multibody model), whose step-size control makes them rough (README "The
+/// reference model"): then CVODE BDF at the same tolerances (reference model), or Simbody's RK
+/// Merson at rtol 1e-6 or tighter (multibody model: the solver those flows were measured with).
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s);
 
-/// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) a BDF
-/// integrator made into `holder`.
+/// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) the
+/// smooth one made into `holder`.
 TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder);
 
 /// @param modelOverride non-empty: use this model instead of the scenario's.

@@ -97,10 +97,14 @@ class MultibodyModel : public BogieModel {
     std::unique_ptr<Impl> m;
 };
 
-/// Simbody's integrators over the full Simbody state: "rk-merson" (default), "rk3", "rk2",
-/// "semi-explicit-euler2", "cpodes" (BDF with Newton iteration). Accuracy = settings.rtol; max
-/// step = settings.maxStep_s.
-/// A SUNDIALS name (sdirk, esdirk, bdf) selects the default with a warning in `warning`.
+/// Integrators over the full Simbody state (spin angles included):
+/// - "erk3" (default; empty name) and "erk": SUNDIALS ARKODE ERKStep (Bogacki-Shampine 3(2),
+///   Dormand-Prince 5(4)) with Simbody as the right-hand side; rtol, atol of positions [m, rad],
+///   atol x rateScale_per_s of rates, each spin speed carried as its perturbation from rolling;
+/// - Simbody's own: "rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes" (BDF with Newton
+///   iteration); accuracy = settings.rtol (relative only).
+/// Max step = settings.maxStep_s. A SUNDIALS implicit name (sdirk, esdirk, bdf) selects the
+/// default with a warning in `warning`.
 /// @throws InputError for an unknown name.
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
                                                       const SolverSettings& settings,

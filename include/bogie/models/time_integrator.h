@@ -27,11 +27,25 @@ struct SolverSettings {
     /// amplitudes, then no longer set the step. 1: one atol for every state (before). Measured
     /// (bench_work_precision): 3.6 times fewer steps on the 130 m/s limit cycle, amplitude within
     /// 2e-5 and frequency within 1e-6 of the rtol 1e-10 run, the nonlinear critical speed
-    /// unchanged. SUNDIALS solvers only; Simbody weighs its states itself.
+    /// unchanged. SUNDIALS solvers only (the multibody model's erk3 and erk too); Simbody's own
+    /// integrators weigh their states themselves.
     double rateScale_per_s = 100;
     double maxStep_s = 0;     ///< 0: no limit
     long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
 };
+
+/// The multibody model's default solver (`simbody_solver` unless the scenario says otherwise):
+/// erk3 at rtol 1e-5, atol 1e-6 m (rates x 100 1/s). Its step sits at the stability limit of the
+/// wheelset contact modes; on the 130 m/s limit cycle the amplitude is within 2.3e-5 and the
+/// frequency within 2e-6 of Simbody's RK Merson at 1e-9, in a third of RK Merson's time at its
+/// former default 1e-6 (bench_work_precision, README "Work precision").
+inline SolverSettings defaultSimbodySolver() {
+    SolverSettings s;
+    s.name = "erk3";
+    s.rtol = 1e-5;
+    s.atol = 1e-6;
+    return s;
+}
 
 struct IntegratorStats {
     long steps = 0;
@@ -63,14 +77,22 @@ class TimeIntegrator {
     }
     /// Extra output columns (e.g. the multibody model's spin angles) at the last advanceTo().
     virtual std::vector<std::pair<std::string, double>> extraOutputs() const { return {}; }
+    /// False for Simbody's own integrators: one relative accuracy (rtol), no absolute tolerance.
+    virtual bool hasAbsoluteTolerance() const { return true; }
 };
 
 /// SUNDIALS integrators for a model that provides rhs():
 /// "erk" (default):   ARKODE ERKStep, explicit Dormand-Prince 5(4) with its error estimate; no
-///                    Jacobian, no linear solve. Its step is held by the stability of the lightly
-///                    damped wheelset contact modes (|lambda| ~ 1700 1/s), not by accuracy: on the
-///                    130 m/s limit cycle 2.2 k steps per simulated second, about twice as fast as
-///                    bdf at the same accuracy (bench_work_precision, README "Work precision");
+///                    Jacobian, no linear solve. On the reference model at the defaults its step
+///                    (about 0.45 ms) is held by the positions' absolute tolerance, well inside
+///                    the stability of the lightly damped wheelset contact modes (|lambda| ~
+///                    1700 1/s, h |lambda| ~ 0.7): 2.2 k steps per simulated second on the
+///                    130 m/s limit cycle, about twice as fast as bdf at the same accuracy
+///                    (bench_work_precision, README "Work precision");
+/// "erk3":            ARKODE ERKStep, explicit Bogacki-Shampine 3(2), 3 evaluations a step
+///                    (first same as last): for loose tolerances, where the step is held by the
+///                    stability of the contact modes (sqrt(3) / |lambda|) rather than by
+///                    accuracy (the multibody model's default, README "Work precision");
 /// "bdf":             CVODE variable-order BDF, dense Newton, finite-difference Jacobian (the
 ///                    bifurcation job's shooting flows: smooth in their start state);
 /// "sdirk":           ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
@@ -80,10 +102,30 @@ class TimeIntegrator {
 std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(BogieModel& model,
                                                        const SolverSettings& settings);
 
+/// A first-order system dy/dt = f(t, y) for the SUNDIALS solvers: a vehicle model's own state
+/// (BogieModel, wrapped by makeSundialsIntegrator above) or another state of it (the multibody
+/// model's full Simbody state with its spin angles: simbody_integrator.cpp).
+class OdeSystem {
+  public:
+    virtual ~OdeSystem() = default;
+    /// Names and units of y's entries: a unit ending in "/s" gets the rates' absolute tolerance
+    /// (atol x rate_scale_per_s), any other atol; the names appear in error messages.
+    virtual const StateLayout& layout() const = 0;
+    /// dy/dt at (t, y). May throw DerailmentError or SolverError: the implicit solvers retry a
+    /// smaller step (a derailment is final after 50 evaluations off the table in one output
+    /// interval), the explicit ones stop.
+    virtual void rhs(double t, const StateVector& y, StateVector& ydot) = 0;
+};
+
+/// The same solvers (by settings.name, as above) over any first-order system. The system must
+/// outlive the integrator.
+std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(OdeSystem& system,
+                                                       const SolverSettings& settings);
+
 /// Names accepted by makeSundialsIntegrator.
 std::vector<std::string> sundialsIntegratorNames();
 
-/// True for the reference model's explicit solver ("erk", the default when the name is empty).
+/// True for the explicit solvers ("erk", the default when the name is empty, and "erk3").
 bool isExplicitSundialsSolver(const std::string& name);
 
 }  // namespace bogie

@@ -1,12 +1,19 @@
-// Simbody's integrators behind the TimeIntegrator interface, over the full Simbody state (the
-// spin angles and the track-frame coordinates included), and the "simbody" model-factory hook.
+// Integrators of the multibody model over the full Simbody state (the spin angles and the
+// track-frame coordinates included), behind the TimeIntegrator interface, and the "simbody"
+// model-factory hook:
+// - SUNDIALS' explicit Runge-Kutta solvers ("erk3", the default, and "erk"), with Simbody as the
+//   right-hand side: each evaluation sets the state, prescribes the track frames and realizes
+//   through Acceleration. Tolerances and error weights as for the reference model (positions atol,
+//   rates atol x rate_scale_per_s), each spin speed carried as its perturbation from rolling.
+// - Simbody's own integrators (RK Merson, RK3, RK2, semi-explicit Euler, CPodes).
 //
-// Outputs between internal steps: the explicit integrators step freely (one internal step per
-// stepTo) and the output state is the cubic Hermite interpolant of the Simbody state Y = (q, u, z)
-// between the two step ends, from Y and its derivative at each (the interpolation Simbody's
-// integrators use themselves). Simbody's own interpolated state (stepTo(report time)) copies the
-// whole State and realizes it through Acceleration at every output: with outputs every 1 ms and
-// steps of about 0.8 ms that was a third of the simulation's time. CPodes keeps Simbody's.
+// Outputs between internal steps: the SUNDIALS solvers' own dense output (cubic Hermite). Simbody's
+// explicit integrators step freely (one internal step per stepTo) and the output state is the
+// cubic Hermite interpolant of the Simbody state Y = (q, u, z) between the two step ends, from Y
+// and its derivative at each (the interpolation Simbody's integrators use themselves). Simbody's
+// own interpolated state (stepTo(report time)) copies the whole State and realizes it through
+// Acceleration at every output: with outputs every 1 ms and steps of about 0.8 ms that was a third
+// of the simulation's time. CPodes keeps Simbody's.
 
 #include <Simbody.h>
 
@@ -21,9 +28,170 @@ namespace bogie {
 
 namespace {
 
-bool isSundialsName(const std::string& n) {
-    return n == "sdirk" || n == "esdirk" || n == "bdf" || n == "erk";
+bool isImplicitSundialsName(const std::string& n) {
+    return n == "sdirk" || n == "esdirk" || n == "bdf";
 }
+
+// The full Simbody state Y = (q, u, z) as a first-order system, each spin speed u carried as its
+// perturbation beta = u - V/r0 [rad/s] (the tolerances then weigh it as the model's own state
+// does, not against the ~290 rad/s of rolling). Every evaluation checks the wheelsets against the
+// table (the contact elements clamp to it, so a realization itself never fails): a stage off the
+// table ends the run as a derailment, as the model's own rhs() does.
+class SimbodyStateOde : public OdeSystem {
+  public:
+    explicit SimbodyStateOde(mb::Impl& impl) : m_impl(impl) {}
+
+    // Takes the sizes and names of the Simbody state s (the model's work state, set and
+    // prescribed) and returns its y. The work states are copies of s.
+    void reset(const SimTK::State& s, StateVector& y) {
+        m_nq = s.getNQ();
+        m_nu = s.getNU();
+        const int n = s.getNY();
+        if (m_layout.size() != n) {
+            // the model's names where a Simbody coordinate carries one, else its index
+            const int nz = n - m_nq - m_nu;
+            std::vector<std::string> qName(m_nq), uName(m_nu), zName(nz);
+            for (int i = 0; i < m_nq; ++i) qName[i] = "simbody q[" + std::to_string(i) + "]";
+            for (int i = 0; i < m_nu; ++i) uName[i] = "simbody u[" + std::to_string(i) + "]";
+            for (int i = 0; i < nz; ++i) zName[i] = "simbody z[" + std::to_string(i) + "] (damper)";
+            for (const mb::CoordMap& c : m_impl.coords) {
+                qName[c.qi] = c.spin ? spinAngleColumn(c.name) : c.name;
+                uName[c.ui] = c.spin ? c.name : c.name + "_dot";
+            }
+            StateLayout l;
+            for (int i = 0; i < m_nq; ++i) l.addFirstOrder(qName[i], "m or rad");
+            for (int i = 0; i < m_nu; ++i) l.addFirstOrder(uName[i], "m/s or rad/s");
+            for (int i = 0; i < nz; ++i) l.addFirstOrder(zName[i], "m");
+            m_layout = l;
+        }
+        m_spin.clear();
+        for (const mb::CoordMap& c : m_impl.coords)
+            if (c.spin) m_spin.push_back({int(c.ui), c.spinRadius_m});
+        m_work = s;
+        pack(s, y);
+    }
+
+    const StateLayout& layout() const override { return m_layout; }
+
+    void rhs(double t, const StateVector& y, StateVector& ydot) override {
+        unpack(t, y, m_work);
+        m_impl.checkDerailment(m_work);
+        m_impl.system->realize(m_work, SimTK::Stage::Acceleration);
+        const SimTK::Vector& Yd = m_work.getYDot();
+        if (ydot.size() != Yd.size()) ydot.resize(Yd.size());
+        for (int i = 0; i < Yd.size(); ++i) ydot[i] = Yd[i];
+        if (!m_spin.empty()) {
+            const double Vdot = mb::trackKinematics(m_impl.shared.program, t).Vdot;
+            for (const Spin& sp : m_spin) ydot[m_nq + sp.ui] -= Vdot / sp.r0;
+        }
+    }
+
+    // y at t into the Simbody state s, with the track frames prescribed at t.
+    void unpack(double t, const StateVector& y, SimTK::State& s) const {
+        s.setTime(t);
+        SimTK::Vector& Y = s.updY();
+        for (int i = 0; i < Y.size(); ++i) Y[i] = y[i];
+        if (!m_spin.empty()) {
+            const double V = mb::trackKinematics(m_impl.shared.program, t).V;
+            for (const Spin& sp : m_spin) Y[m_nq + sp.ui] += V / sp.r0;
+        }
+        m_impl.system->prescribe(s);
+    }
+
+  private:
+    void pack(const SimTK::State& s, StateVector& y) const {
+        const SimTK::Vector& Y = s.getY();
+        y.resize(Y.size());
+        for (int i = 0; i < Y.size(); ++i) y[i] = Y[i];
+        if (!m_spin.empty()) {
+            const double V = mb::trackKinematics(m_impl.shared.program, s.getTime()).V;
+            for (const Spin& sp : m_spin) y[m_nq + sp.ui] -= V / sp.r0;
+        }
+    }
+
+    struct Spin {
+        int ui;     ///< index of the spin speed among the u
+        double r0;  ///< rolling radius [m]
+    };
+    mb::Impl& m_impl;
+    StateLayout m_layout;
+    int m_nq = 0, m_nu = 0;
+    std::vector<Spin> m_spin;
+    SimTK::State m_work;  ///< realized by rhs()
+};
+
+// SUNDIALS' explicit solvers over the Simbody state (SimbodyStateOde).
+class SundialsOnSimbody : public SimbodyTimeIntegrator {
+  public:
+    SundialsOnSimbody(MultibodyModel& model, const SolverSettings& settings)
+        : m_impl(multibodyImpl(model)), m_ode(m_impl), m_settings(settings) {}
+
+    std::string name() const override { return "simbody-" + m_settings.name; }
+
+    void initialize(double t0, const StateVector& y0) override {
+        // Keep the spin angles of an earlier run (restart); zero on the first start.
+        const std::vector<double> spin = m_spinAngles;
+        m_impl.setState(t0, y0, true);
+        std::size_t k = 0;
+        for (const auto& c : m_impl.coords)
+            if (c.spin && k < spin.size()) m_impl.state.updQ()[c.qi] = spin[k++];
+        const int before = m_ode.layout().size();
+        m_ode.reset(m_impl.state, m_Y0);
+        // (re)made when the Simbody state changed its size (setProgram rebuilt the system)
+        if (!m_integ || before != m_ode.layout().size())
+            m_integ = makeSundialsIntegrator(m_ode, m_settings);
+        m_integ->initialize(t0, m_Y0);
+        m_out = m_impl.state;
+        m_hasOutput = true;
+    }
+
+    const StateVector& advanceTo(double tOut) override {
+        if (!m_integ) throw SolverError("simbody integrator: advanceTo() before initialize()");
+        const StateVector& Y = m_integ->advanceTo(tOut);
+        m_ode.unpack(tOut, Y, m_out);
+        m_spinAngles.clear();
+        for (const auto& c : m_impl.coords)
+            if (c.spin) m_spinAngles.push_back(m_out.getQ()[c.qi]);
+        m_impl.readState(m_out, m_y);
+        if (!m_y.allFinite())
+            throw SolverError(
+                "simbody integrator: non-finite state at t = " + std::to_string(tOut) + " s");
+        return m_y;
+    }
+
+    IntegratorStats stats() const override {
+        return m_integ ? m_integ->stats() : IntegratorStats{};
+    }
+
+    std::vector<std::pair<std::string, double>> extraOutputs() const override {
+        std::vector<std::pair<std::string, double>> out;
+        if (!m_hasOutput) return out;
+        for (const auto& c : m_impl.coords)
+            if (c.spin) out.emplace_back(spinAngleColumn(c.name), m_out.getQ()[c.qi]);
+        return out;
+    }
+
+    double energy() const override {
+        m_impl.system->realize(m_out, SimTK::Stage::Dynamics);
+        return m_impl.system->calcEnergy(m_out);
+    }
+
+    double jointQ(const std::string& joint) const override {
+        auto it = m_impl.jointMobod.find(joint);
+        if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
+        return it->second.mob.getOneQ(m_out, it->second.k);
+    }
+
+  private:
+    mb::Impl& m_impl;
+    SimbodyStateOde m_ode;
+    SolverSettings m_settings;
+    std::unique_ptr<TimeIntegrator> m_integ;
+    std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
+    StateVector m_Y0, m_y;
+    SimTK::State m_out;  ///< the output state (set and prescribed at each advanceTo)
+    bool m_hasOutput = false;
+};
 
 class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
   public:
@@ -32,6 +200,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         : m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
 
     std::string name() const override { return "simbody-" + m_kind; }
+    bool hasAbsoluteTolerance() const override { return false; }
 
     void initialize(double t0, const StateVector& y0) override {
         using namespace SimTK;
@@ -214,24 +383,24 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
 }  // namespace
 
 std::vector<std::string> simbodyIntegratorNames() {
-    // Measured on straight track at 130 m/s (docs/multibody-model.md): rk-merson, rk3 and rk2
-    // agree; semi-explicit-euler2 is within 0.6 % in hunting frequency. Simbody's RK Feldberg
-    // (decays to the centred state at rtol 1e-5) and Verlet (derails at 1e-4) were unreliable here
-    // and are not offered.
-    return {"rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
+    // Measured on straight track at 130 m/s (docs/multibody-model.md, README "Work precision"):
+    // erk3, erk, rk-merson, rk3 and rk2 agree; semi-explicit-euler2 is within 0.6 % in hunting
+    // frequency. Simbody's RK Feldberg (decays to the centred state at rtol 1e-5) and Verlet
+    // (derails at 1e-4) were unreliable here and are not offered.
+    return {"erk3", "erk", "rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
 }
 
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
                                                       const SolverSettings& settings,
                                                       std::string* warning) {
-    std::string kind = settings.name.empty() ? "rk-merson" : settings.name;
-    if (isSundialsName(kind)) {
+    std::string kind = settings.name.empty() ? "erk3" : settings.name;
+    if (isImplicitSundialsName(kind)) {
         if (warning)
             *warning = "solver '" + kind +
-                       "' is a reference-model (SUNDIALS) solver; the simbody "
-                       "model uses rk-merson (choose with solver.name: rk-merson | rk3 | rk2 | "
-                       "semi-explicit-euler2 | cpodes)";
-        kind = "rk-merson";
+                       "' is a reference-model (SUNDIALS implicit) solver; the simbody "
+                       "model uses erk3 (choose with simbody_solver.name: erk3 | erk | "
+                       "rk-merson | rk3 | rk2 | semi-explicit-euler2 | cpodes)";
+        kind = "erk3";
     }
     bool known = false;
     for (const auto& n : simbodyIntegratorNames()) known = known || n == kind;
@@ -239,6 +408,11 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
         std::string list;
         for (const auto& n : simbodyIntegratorNames()) list += (list.empty() ? "" : ", ") + n;
         throw InputError("unknown simbody solver '" + kind + "' (known: " + list + ")");
+    }
+    if (kind == "erk3" || kind == "erk") {
+        SolverSettings s = settings;
+        s.name = kind;
+        return std::make_unique<SundialsOnSimbody>(model, s);
     }
     return std::make_unique<SimbodyIntegratorImpl>(model, settings, kind);
 }
