@@ -233,9 +233,9 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // CVODE BDF (smoothFlowSolver); the start cycle is simulated with the scenario's solver.
     shootingScenario.solver = smoothFlowSolver(m.kind, shootingScenario.solver);
     // The multibody model's workers likewise integrate with Simbody's RK Merson where the
-    // scenario names an explicit SUNDIALS solver (erk3, its default). Simbody's integrators control
-    // a relative accuracy only: at 1e-6 the start orbit's Newton stalls at 130 m/s (scaled
-    // residual 3.5e-2, measured); the workers integrate at 1e-8 at most.
+    // scenario names a SUNDIALS solver (erk3, its default; smoothFlowSolver). Simbody's
+    // integrators control a relative accuracy only: at 1e-6 the start orbit's Newton stalls at
+    // 130 m/s (scaled residual 3.5e-2, measured); the workers integrate at 1e-8 at most.
     if (shootingScenario.simbodySolver) {
         shootingScenario.simbodySolver =
             smoothFlowSolver("simbody", *shootingScenario.simbodySolver);
@@ -327,7 +327,8 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     cs.maxPoints = o.maxPoints;
     cs.stopAtFold = o.stopAtFold;
     const bool multibody = !modelKind(m.kind).hasAbsoluteTolerance;
-    // Simbody's integrators control a relative accuracy only (1e-6 by default): coarser steps.
+    // Simbody's integrators (the multibody workers: RK Merson) control a relative accuracy only:
+    // coarser steps.
     cs.fdRelative = multibody ? 1e-3 : 1e-4;
     // Newton stalls at the solvers' error (see above): converged when the scaled step is below
     // this, about 1e-3 m/s in the speed and 1 um in the leading wheelset's lateral at 130 m/s.

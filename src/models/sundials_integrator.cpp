@@ -62,7 +62,13 @@ void errorHandler(int, const char* module, const char* function, char* msg, void
     d->solverMessage = std::string(module) + "/" + function + ": " + msg;
 }
 
-std::string describeState(const StateVector& y, const StateLayout& layout) {
+}  // namespace
+
+std::string OdeSystem::describe(double, const StateVector& y) const {
+    return describeLargestState(y, layout());
+}
+
+std::string describeLargestState(const StateVector& y, const StateLayout& layout) {
     std::ostringstream s;
     int worst = 0;
     for (int i = 0; i < y.size(); ++i) {
@@ -75,6 +81,8 @@ std::string describeState(const StateVector& y, const StateLayout& layout) {
     s << "largest state " << layout.name(worst) << " = " << y[worst] << " " << layout[worst].unit;
     return s.str();
 }
+
+namespace {
 
 int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
     auto* d = static_cast<CallbackData*>(user);
@@ -89,7 +97,7 @@ int rhsCallback(sunrealtype t, N_Vector yv, N_Vector ydotv, void* user) {
             // one stops, and this says why
             std::ostringstream m;
             m << "the right-hand side is not finite at t = " << t << " s ("
-              << describeState(d->y, d->model->layout()) << ")";
+              << d->model->describe(t, d->y) << ")";
             d->otherError = m.str();
             return 1;
         }
@@ -113,18 +121,19 @@ std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
                                     flag == CV_UNREC_RHSFUNC_ERR)
                                  : (flag == ARK_REPTD_RHSFUNC_ERR || flag == ARK_RHSFUNC_FAIL ||
                                     flag == ARK_UNREC_RHSFUNC_ERR);
+    const std::string& key = s.scenarioKey;
     if (tooMuchWork) {
-        return "solver.max_steps (" + std::to_string(s.maxSteps) +
-               ") steps were not enough to reach the next output; raise solver.max_steps, or "
-               "loosen "
-               "solver.rtol if the motion is very stiff";
+        return key + ".max_steps (" + std::to_string(s.maxSteps) +
+               ") steps were not enough to reach the next output; raise " + key +
+               ".max_steps, or loosen " + key + ".rtol if the motion is very stiff";
     }
     if (rhsFailed) {
         return "the right-hand side gave NaN/inf (or left the contact table) at every step the "
                "solver tried: the state went bad; check the initial state and the parameters";
     }
     return "the state ran away (derailment in progress, wheel lift) or the tolerances are too "
-           "tight for the step-size control; try solver.rtol 1e-6";
+           "tight for the step-size control; try a looser " +
+           key + ".rtol (1e-6 for the reference model)";
 }
 
 class SundialsIntegrator : public TimeIntegrator {
@@ -185,8 +194,11 @@ class SundialsIntegrator : public TimeIntegrator {
                              " values for a model of " + std::to_string(m_data.n) + " states");
         Eigen::Map<StateVector>(N_VGetArrayPointer(m_y), m_data.n) = y0;
         m_t = t0;
+        m_stepEnd_s = t0;
+        m_pendingCheck = false;
         m_data.derailment.reset();
         m_data.otherError.clear();
+        m_data.rhsCount = 0;  // evaluations of this run, as the steps
         int flag = 0;
         if (m_kind == Kind::Bdf) {
             m_mem = CVodeCreate(CV_BDF, m_ctx);
@@ -282,7 +294,9 @@ class SundialsIntegrator : public TimeIntegrator {
         sunrealtype tReached = m_t;
         m_data.derailedEvaluations = 0;
         m_data.otherError.clear();  // a trial step's failure that the solver got past is no news
-        const int flag = m_kind == Kind::Bdf ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
+        const int flag = explicitKind() && m_data.model->checksStepEnds()
+                             ? stepsCheckedTo(tOut, tReached)
+                         : m_kind == Kind::Bdf ? CVode(m_mem, tOut, m_y, &tReached, CV_NORMAL)
                          : explicitKind() ? ERKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL)
                                           : ARKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_NORMAL);
         m_out = Eigen::Map<const StateVector>(N_VGetArrayPointer(m_y), m_data.n);
@@ -297,7 +311,7 @@ class SundialsIntegrator : public TimeIntegrator {
             std::free(flagName);
             std::ostringstream m;
             m << "solver " << name() << " failed at t = " << tReached << " s (SUNDIALS flag "
-              << flag << ", " << flagText << "); " << describeState(y, m_data.model->layout())
+              << flag << ", " << flagText << "); " << m_data.model->describe(tReached, y)
               << (m_data.otherError.empty() ? "" : "; " + m_data.otherError)
               << (m_data.solverMessage.empty() ? "" : "; " + m_data.solverMessage)
               << ". Likely cause: " << likelyCause(flag, m_kind == Kind::Bdf, m_settings);
@@ -307,7 +321,7 @@ class SundialsIntegrator : public TimeIntegrator {
             // an explicit solver does not retry a step whose stages went non-finite
             std::ostringstream m;
             m << "solver " << name() << ": the state is not finite at t = " << tReached << " s ("
-              << describeState(y, m_data.model->layout())
+              << m_data.model->describe(tReached, y)
               << "): the solution went bad; check the initial state and the parameters";
             throw SolverError(m.str());
         }
@@ -350,6 +364,36 @@ class SundialsIntegrator : public TimeIntegrator {
   private:
     bool explicitKind() const { return m_kind == Kind::Erk || m_kind == Kind::Erk3; }
 
+    // One step at a time to the first step end at or after tOut, each step end checked by the
+    // system (a derailment is thrown from here, outside the C solver); the output is ERKStep's
+    // interpolant at tOut. A step end after tOut is checked when a later output reaches it.
+    int stepsCheckedTo(double tOut, sunrealtype& tReached) {
+        OdeSystem& sys = *m_data.model;
+        if (tOut <= m_t) {  // the last output again (m_y holds it)
+            tReached = m_t;
+            return 0;
+        }
+        if (m_pendingCheck && m_pendingT_s <= tOut) {
+            m_pendingCheck = false;
+            sys.checkStepEnd(m_pendingT_s, m_pendingY);
+        }
+        while (m_stepEnd_s < tOut) {
+            const int flag = ERKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_ONE_STEP);
+            if (flag < 0) return flag;
+            m_stepEnd_s = tReached;
+            m_stepY = Eigen::Map<const StateVector>(N_VGetArrayPointer(m_y), m_data.n);
+            if (m_stepEnd_s <= tOut) {
+                sys.checkStepEnd(m_stepEnd_s, m_stepY);
+            } else {
+                m_pendingCheck = true;
+                m_pendingT_s = m_stepEnd_s;
+                m_pendingY = m_stepY;
+            }
+        }
+        tReached = tOut;
+        return ERKStepGetDky(m_mem, tOut, 0, m_y);
+    }
+
     void freeMem() {
         if (!m_mem) return;
         if (m_kind == Kind::Bdf) {
@@ -372,6 +416,10 @@ class SundialsIntegrator : public TimeIntegrator {
     SUNLinearSolver m_LS = nullptr;
     void* m_mem = nullptr;
     double m_t = 0;
+    double m_stepEnd_s = 0;       ///< the last step end (stepsCheckedTo)
+    bool m_pendingCheck = false;  ///< a step end after the last output, not yet checked
+    double m_pendingT_s = 0;
+    StateVector m_stepY, m_pendingY;
     CallbackData m_data;
     StateVector m_out;
     sunrealtype m_unusedParameter[1] = {0.0};

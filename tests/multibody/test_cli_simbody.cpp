@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "bogie/jobs/model_registry.h"
 #include "support/csv_table.h"
 
 using bogie::test::readLines;
@@ -159,4 +160,31 @@ TEST(CliSimbody, ExtraDegreeOfFreedomRunsThroughEveryAnalysis) {
                    out),
         1);
     EXPECT_THAT(out, HasSubstr("no column 'absorber_y'"));
+}
+
+// The flows that must be smooth in their start state (the bifurcation job's shooting and
+// recordings, the settling run that seeds an equilibrium's Newton) never run on an explicit
+// SUNDIALS solver, whose step control makes them rough: the multibody model maps every SUNDIALS
+// name to Simbody's RK Merson at rtol 1e-6 or tighter (an implicit name too, since the multibody
+// model would run erk3 for it), keeps its own integrators, and the reference model maps its
+// explicit solvers to BDF.
+TEST(CliSimbody, SmoothFlowsNeverRunOnAnExplicitSundialsSolver) {
+    for (const char* name : {"", "erk3", "erk", "bdf", "sdirk", "esdirk"}) {
+        bogie::SolverSettings s;
+        s.name = name;
+        s.rtol = 1e-5;
+        const bogie::SolverSettings m = bogie::smoothFlowSolver("simbody", s);
+        EXPECT_EQ(m.name, "rk-merson") << "'" << name << "'";
+        EXPECT_EQ(m.rtol, 1e-6) << "'" << name << "'";
+    }
+    bogie::SolverSettings rk3;
+    rk3.name = "rk3";
+    rk3.rtol = 1e-7;
+    EXPECT_EQ(bogie::smoothFlowSolver("simbody", rk3).name, "rk3");
+    EXPECT_EQ(bogie::smoothFlowSolver("simbody", rk3).rtol, 1e-7);
+    for (const char* name : {"", "erk", "erk3"}) {
+        bogie::SolverSettings s;
+        s.name = name;
+        EXPECT_EQ(bogie::smoothFlowSolver("reference", s).name, "bdf") << "'" << name << "'";
+    }
 }

@@ -67,8 +67,9 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 /// seeds Newton for an equilibrium, the bifurcation job's shooting flows and orbit recordings):
 /// `s` itself, except for the explicit SUNDIALS solvers (erk, erk3: the defaults of the
 /// reference and the multibody model), whose step-size control makes them rough (README "The
-/// reference model"): then CVODE BDF at the same tolerances (reference model), or Simbody's RK
-/// Merson at rtol 1e-6 or tighter (multibody model: the solver those flows were measured with).
+/// reference model"): then CVODE BDF at the same tolerances (reference model); for the multibody
+/// model every SUNDIALS name gives Simbody's RK Merson at rtol 1e-6 or tighter (the solver those
+/// flows were measured with).
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s);
 
 /// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) the

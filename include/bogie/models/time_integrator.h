@@ -5,7 +5,8 @@
 /// An integrator advances the state to requested output times (dense output: the solver's own step
 /// sequence is not disturbed by the output grid). The reference model uses SUNDIALS (ARKODE with an
 /// SDIRK table as the report's SDIRK, ARKODE ERKStep explicit Runge-Kutta, or CVODE BDF); the
-/// multibody model brings Simbody's integrators behind the same interface.
+/// multibody model is integrated by the same explicit solvers over its full Simbody state
+/// (OdeSystem), or by Simbody's integrators behind the same interface.
 
 #include <memory>
 #include <string>
@@ -32,6 +33,8 @@ struct SolverSettings {
     double rateScale_per_s = 100;
     double maxStep_s = 0;     ///< 0: no limit
     long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
+    /// The scenario key these settings came from, for messages ("solver", "simbody_solver").
+    std::string scenarioKey = "solver";
 };
 
 /// The multibody model's default solver (`simbody_solver` unless the scenario says otherwise):
@@ -41,6 +44,7 @@ struct SolverSettings {
 /// former default 1e-6 (bench_work_precision, README "Work precision").
 inline SolverSettings defaultSimbodySolver() {
     SolverSettings s;
+    s.scenarioKey = "simbody_solver";
     s.name = "erk3";
     s.rtol = 1e-5;
     s.atol = 1e-6;
@@ -115,7 +119,18 @@ class OdeSystem {
     /// smaller step (a derailment is final after 50 evaluations off the table in one output
     /// interval), the explicit ones stop.
     virtual void rhs(double t, const StateVector& y, StateVector& ydot) = 0;
+    /// True: the explicit solvers step one step at a time and hand each accepted step's end to
+    /// checkStepEnd(); a step that ends after the output asked for is checked once an output
+    /// reaches it (the run may end before it). Outputs are then the solver's interpolant.
+    virtual bool checksStepEnds() const { return false; }
+    /// @throws DerailmentError if the state (t, y) at a step end has left the contact table.
+    virtual void checkStepEnd(double /*t_s*/, const StateVector& /*y*/) {}
+    /// What stands out in y at t, for failure messages (default: describeLargestState).
+    virtual std::string describe(double t_s, const StateVector& y) const;
 };
+
+/// "largest state NAME = VALUE UNIT": the first non-finite entry of y, else the largest |y_i|.
+std::string describeLargestState(const StateVector& y, const StateLayout& layout);
 
 /// The same solvers (by settings.name, as above) over any first-order system. The system must
 /// outlive the integrator.

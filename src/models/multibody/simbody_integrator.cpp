@@ -34,9 +34,10 @@ bool isImplicitSundialsName(const std::string& n) {
 
 // The full Simbody state Y = (q, u, z) as a first-order system, each spin speed u carried as its
 // perturbation beta = u - V/r0 [rad/s] (the tolerances then weigh it as the model's own state
-// does, not against the ~290 rad/s of rolling). Every evaluation checks the wheelsets against the
-// table (the contact elements clamp to it, so a realization itself never fails): a stage off the
-// table ends the run as a derailment, as the model's own rhs() does.
+// does, not against the ~290 rad/s of rolling). Every accepted step's end is checked for
+// derailment, as Simbody's own integrators' step ends are here (the contact elements clamp to
+// the table, so a realization itself never fails; a trial stage off the table does not end the
+// run).
 class SimbodyStateOde : public OdeSystem {
   public:
     explicit SimbodyStateOde(mb::Impl& impl) : m_impl(impl) {}
@@ -68,6 +69,7 @@ class SimbodyStateOde : public OdeSystem {
         for (const mb::CoordMap& c : m_impl.coords)
             if (c.spin) m_spin.push_back({int(c.ui), c.spinRadius_m});
         m_work = s;
+        m_check = s;
         pack(s, y);
     }
 
@@ -75,7 +77,6 @@ class SimbodyStateOde : public OdeSystem {
 
     void rhs(double t, const StateVector& y, StateVector& ydot) override {
         unpack(t, y, m_work);
-        m_impl.checkDerailment(m_work);
         m_impl.system->realize(m_work, SimTK::Stage::Acceleration);
         const SimTK::Vector& Yd = m_work.getYDot();
         if (ydot.size() != Yd.size()) ydot.resize(Yd.size());
@@ -84,6 +85,35 @@ class SimbodyStateOde : public OdeSystem {
             const double Vdot = mb::trackKinematics(m_impl.shared.program, t).Vdot;
             for (const Spin& sp : m_spin) ydot[m_nq + sp.ui] -= Vdot / sp.r0;
         }
+    }
+
+    bool checksStepEnds() const override { return true; }
+    void checkStepEnd(double t, const StateVector& y) override {
+        // The explicit solvers' last stage is their step end (first same as last): m_work is
+        // then realized there already.
+        bool same = m_work.getTime() == t && m_work.getNY() == y.size();
+        if (same) {
+            m_Y = y;
+            if (!m_spin.empty()) {  // as unpack() forms it
+                const double V = mb::trackKinematics(m_impl.shared.program, t).V;
+                for (const Spin& sp : m_spin) m_Y[m_nq + sp.ui] += V / sp.r0;
+            }
+            const SimTK::Vector& Y = m_work.getY();
+            for (int i = 0; same && i < Y.size(); ++i) same = Y[i] == m_Y[i];
+        }
+        if (same) {
+            m_impl.checkDerailment(m_work);
+            return;
+        }
+        unpack(t, y, m_check);
+        m_impl.checkDerailment(m_check);
+    }
+    // The model's own state at t (the report's names), its largest entry.
+    std::string describe(double t, const StateVector& y) const override {
+        unpack(t, y, m_check);
+        StateVector x;
+        m_impl.readState(m_check, x);
+        return describeLargestState(x, m_impl.layout);
     }
 
     // y at t into the Simbody state s, with the track frames prescribed at t.
@@ -117,7 +147,9 @@ class SimbodyStateOde : public OdeSystem {
     StateLayout m_layout;
     int m_nq = 0, m_nu = 0;
     std::vector<Spin> m_spin;
-    SimTK::State m_work;  ///< realized by rhs()
+    SimTK::State m_work;           ///< realized by rhs()
+    mutable SimTK::State m_check;  ///< step-end checks and messages
+    StateVector m_Y;               ///< a step end's Simbody Y (checkStepEnd)
 };
 
 // SUNDIALS' explicit solvers over the Simbody state (SimbodyStateOde).
