@@ -377,7 +377,9 @@ class SundialsIntegrator : public TimeIntegrator {
             m_pendingCheck = false;
             sys.checkStepEnd(m_pendingT_s, m_pendingY);
         }
+        long steps = 0;
         while (m_stepEnd_s < tOut) {
+            if (++steps > m_settings.maxSteps) return ARK_TOO_MUCH_WORK;  // as ARK_NORMAL would
             const int flag = ERKStepEvolve(m_mem, tOut, m_y, &tReached, ARK_ONE_STEP);
             if (flag < 0) return flag;
             m_stepEnd_s = tReached;
