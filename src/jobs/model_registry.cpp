@@ -93,9 +93,7 @@ SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s) 
     if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) s.name = "bdf";
     // the multibody model: any SUNDIALS name (erk3, its default, erk; an implicit name, which
     // the multibody model replaces with erk3) -> Simbody's RK Merson
-    const std::vector<std::string> sundials = sundialsIntegratorNames();
-    if (modelKind == "simbody" &&
-        (s.name.empty() || std::find(sundials.begin(), sundials.end(), s.name) != sundials.end())) {
+    if (modelKind == "simbody" && isSundialsSolver(s.name)) {
         s.name = "rk-merson";
         s.rtol = std::min(s.rtol, 1e-6);
     }

@@ -10,6 +10,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -435,6 +436,11 @@ std::vector<std::string> sundialsIntegratorNames() {
 
 bool isExplicitSundialsSolver(const std::string& name) {
     return name.empty() || name == "erk" || name == "erk3";
+}
+
+bool isSundialsSolver(const std::string& name) {
+    const std::vector<std::string> names = sundialsIntegratorNames();
+    return name.empty() || std::find(names.begin(), names.end(), name) != names.end();
 }
 
 namespace {

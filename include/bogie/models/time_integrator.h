@@ -142,5 +142,7 @@ std::vector<std::string> sundialsIntegratorNames();
 
 /// True for the explicit solvers ("erk", the default when the name is empty, and "erk3").
 bool isExplicitSundialsSolver(const std::string& name);
+/// True for a name makeSundialsIntegrator accepts (the empty name: its default).
+bool isSundialsSolver(const std::string& name);
 
 }  // namespace bogie

@@ -29,7 +29,7 @@ namespace bogie {
 namespace {
 
 bool isImplicitSundialsName(const std::string& n) {
-    return n == "sdirk" || n == "esdirk" || n == "bdf";
+    return isSundialsSolver(n) && !isExplicitSundialsSolver(n);
 }
 
 // The full Simbody state Y = (q, u, z) as a first-order system, each spin speed u carried as its
@@ -77,6 +77,7 @@ class SimbodyStateOde : public OdeSystem {
 
     void rhs(double t, const StateVector& y, StateVector& ydot) override {
         unpack(t, y, m_work);
+        m_workY = y;
         m_impl.system->realize(m_work, SimTK::Stage::Acceleration);
         const SimTK::Vector& Yd = m_work.getYDot();
         if (ydot.size() != Yd.size()) ydot.resize(Yd.size());
@@ -91,17 +92,7 @@ class SimbodyStateOde : public OdeSystem {
     void checkStepEnd(double t, const StateVector& y) override {
         // The explicit solvers' last stage is their step end (first same as last): m_work is
         // then realized there already.
-        bool same = m_work.getTime() == t && m_work.getNY() == y.size();
-        if (same) {
-            m_Y = y;
-            if (!m_spin.empty()) {  // as unpack() forms it
-                const double V = mb::trackKinematics(m_impl.shared.program, t).V;
-                for (const Spin& sp : m_spin) m_Y[m_nq + sp.ui] += V / sp.r0;
-            }
-            const SimTK::Vector& Y = m_work.getY();
-            for (int i = 0; same && i < Y.size(); ++i) same = Y[i] == m_Y[i];
-        }
-        if (same) {
+        if (m_work.getTime() == t && m_workY.size() == y.size() && m_workY == y) {
             m_impl.checkDerailment(m_work);
             return;
         }
@@ -149,24 +140,77 @@ class SimbodyStateOde : public OdeSystem {
     std::vector<Spin> m_spin;
     SimTK::State m_work;           ///< realized by rhs()
     mutable SimTK::State m_check;  ///< step-end checks and messages
-    StateVector m_Y;               ///< a step end's Simbody Y (checkStepEnd)
+    StateVector m_workY;           ///< the y m_work was set from
+};
+
+// What the integrators over the Simbody state share: the model's internals, the spin angles
+// kept over a restart, and the outputs read from the output state (the model's state, the spin
+// angles, a joint's coordinate, the energy).
+class SimbodyStateIntegrator : public SimbodyTimeIntegrator {
+  public:
+    std::vector<std::pair<std::string, double>> extraOutputs() const override {
+        std::vector<std::pair<std::string, double>> out;
+        if (!hasOutput()) return out;
+        for (const auto& c : m_impl.coords)
+            if (c.spin) out.emplace_back(spinAngleColumn(c.name), outputState().getQ()[c.qi]);
+        return out;
+    }
+
+    double energy() const override {
+        const SimTK::State& s = outputState();
+        m_impl.system->realize(s, SimTK::Stage::Dynamics);
+        return m_impl.system->calcEnergy(s);
+    }
+
+    double jointQ(const std::string& joint) const override {
+        auto it = m_impl.jointMobod.find(joint);
+        if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
+        return it->second.mob.getOneQ(outputState(), it->second.k);
+    }
+
+  protected:
+    explicit SimbodyStateIntegrator(MultibodyModel& model) : m_impl(multibodyImpl(model)) {}
+    // The state of the last output (valid when hasOutput()).
+    virtual const SimTK::State& outputState() const = 0;
+    virtual bool hasOutput() const = 0;
+
+    // The model's work state set to (t0, y0), with the spin angles of the last output (a
+    // restart keeps them; zero on the first start).
+    void setStartState(double t0, const StateVector& y0) {
+        m_impl.setState(t0, y0, true);
+        std::size_t k = 0;
+        for (const auto& c : m_impl.coords)
+            if (c.spin && k < m_spinAngles.size()) m_impl.state.updQ()[c.qi] = m_spinAngles[k++];
+    }
+    // The model's state of the output state s (its spin angles kept for a restart).
+    const StateVector& output(const SimTK::State& s) {
+        m_spinAngles.clear();
+        for (const auto& c : m_impl.coords)
+            if (c.spin) m_spinAngles.push_back(s.getQ()[c.qi]);
+        m_impl.readState(s, m_y);
+        if (!m_y.allFinite())
+            throw SolverError("simbody integrator: non-finite state at t = " +
+                              std::to_string(s.getTime()) + " s");
+        return m_y;
+    }
+
+    mb::Impl& m_impl;
+
+  private:
+    std::vector<double> m_spinAngles;  ///< at the last output
+    StateVector m_y;                   ///< the model's state at the last output
 };
 
 // SUNDIALS' explicit solvers over the Simbody state (SimbodyStateOde).
-class SundialsOnSimbody : public SimbodyTimeIntegrator {
+class SundialsOnSimbody : public SimbodyStateIntegrator {
   public:
     SundialsOnSimbody(MultibodyModel& model, const SolverSettings& settings)
-        : m_impl(multibodyImpl(model)), m_ode(m_impl), m_settings(settings) {}
+        : SimbodyStateIntegrator(model), m_ode(m_impl), m_settings(settings) {}
 
     std::string name() const override { return "simbody-" + m_settings.name; }
 
     void initialize(double t0, const StateVector& y0) override {
-        // Keep the spin angles of an earlier run (restart); zero on the first start.
-        const std::vector<double> spin = m_spinAngles;
-        m_impl.setState(t0, y0, true);
-        std::size_t k = 0;
-        for (const auto& c : m_impl.coords)
-            if (c.spin && k < spin.size()) m_impl.state.updQ()[c.qi] = spin[k++];
+        setStartState(t0, y0);
         const int before = m_ode.layout().size();
         m_ode.reset(m_impl.state, m_Y0);
         // (re)made when the Simbody state changed its size (setProgram rebuilt the system)
@@ -174,62 +218,34 @@ class SundialsOnSimbody : public SimbodyTimeIntegrator {
             m_integ = makeSundialsIntegrator(m_ode, m_settings);
         m_integ->initialize(t0, m_Y0);
         m_out = m_impl.state;
-        m_hasOutput = true;
     }
 
     const StateVector& advanceTo(double tOut) override {
         if (!m_integ) throw SolverError("simbody integrator: advanceTo() before initialize()");
-        const StateVector& Y = m_integ->advanceTo(tOut);
-        m_ode.unpack(tOut, Y, m_out);
-        m_spinAngles.clear();
-        for (const auto& c : m_impl.coords)
-            if (c.spin) m_spinAngles.push_back(m_out.getQ()[c.qi]);
-        m_impl.readState(m_out, m_y);
-        if (!m_y.allFinite())
-            throw SolverError(
-                "simbody integrator: non-finite state at t = " + std::to_string(tOut) + " s");
-        return m_y;
+        m_ode.unpack(tOut, m_integ->advanceTo(tOut), m_out);
+        return output(m_out);
     }
 
     IntegratorStats stats() const override {
         return m_integ ? m_integ->stats() : IntegratorStats{};
     }
 
-    std::vector<std::pair<std::string, double>> extraOutputs() const override {
-        std::vector<std::pair<std::string, double>> out;
-        if (!m_hasOutput) return out;
-        for (const auto& c : m_impl.coords)
-            if (c.spin) out.emplace_back(spinAngleColumn(c.name), m_out.getQ()[c.qi]);
-        return out;
-    }
-
-    double energy() const override {
-        m_impl.system->realize(m_out, SimTK::Stage::Dynamics);
-        return m_impl.system->calcEnergy(m_out);
-    }
-
-    double jointQ(const std::string& joint) const override {
-        auto it = m_impl.jointMobod.find(joint);
-        if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
-        return it->second.mob.getOneQ(m_out, it->second.k);
-    }
-
   private:
-    mb::Impl& m_impl;
+    const SimTK::State& outputState() const override { return m_out; }
+    bool hasOutput() const override { return m_integ != nullptr; }
+
     SimbodyStateOde m_ode;
     SolverSettings m_settings;
     std::unique_ptr<TimeIntegrator> m_integ;
-    std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
-    StateVector m_Y0, m_y;
+    StateVector m_Y0;
     SimTK::State m_out;  ///< the output state (set and prescribed at each advanceTo)
-    bool m_hasOutput = false;
 };
 
-class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
+class SimbodyIntegratorImpl : public SimbodyStateIntegrator {
   public:
     SimbodyIntegratorImpl(MultibodyModel& model, const SolverSettings& settings,
                           const std::string& kind)
-        : m_impl(multibodyImpl(model)), m_settings(settings), m_kind(kind) {}
+        : SimbodyStateIntegrator(model), m_settings(settings), m_kind(kind) {}
 
     std::string name() const override { return "simbody-" + m_kind; }
     bool hasAbsoluteTolerance() const override { return false; }
@@ -251,12 +267,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         if (m_settings.maxStep_s > 0) m_integ->setMaximumStepSize(m_settings.maxStep_s);
         m_integ->setReturnEveryInternalStep(m_kind != "cpodes");
         m_integ->setAllowInterpolation(true);
-        // Keep the spin angles of an earlier run (restart); zero on the first start.
-        const std::vector<double> spin = m_spinAngles;
-        m_impl.setState(t0, y0, true);
-        std::size_t k = 0;
-        for (const auto& c : m_impl.coords)
-            if (c.spin && k < spin.size()) m_impl.state.updQ()[c.qi] = spin[k++];
+        setStartState(t0, y0);
         const long before = m_impl.shared.forceEvaluations;
         m_integ->initialize(m_impl.state);
         m_ownOutputs = m_kind != "cpodes";
@@ -318,15 +329,7 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
             throw SolverError(std::string("simbody integrator failed at t = ") +
                               std::to_string(m_integ->getTime()) + " s: " + e.what());
         }
-        const State& s = outputState();
-        m_spinAngles.clear();
-        for (const auto& c : m_impl.coords)
-            if (c.spin) m_spinAngles.push_back(s.getQ()[c.qi]);
-        m_impl.readState(s, m_y);
-        if (!m_y.allFinite())
-            throw SolverError("simbody integrator: non-finite state at t = " +
-                              std::to_string(s.getTime()) + " s");
-        return m_y;
+        return output(outputState());
     }
 
     IntegratorStats stats() const override {
@@ -339,25 +342,9 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         return st;
     }
 
-    std::vector<std::pair<std::string, double>> extraOutputs() const override {
-        std::vector<std::pair<std::string, double>> out;
-        if (!m_integ) return out;
-        for (const auto& c : m_impl.coords)
-            if (c.spin) out.emplace_back(spinAngleColumn(c.name), outputState().getQ()[c.qi]);
-        return out;
-    }
-
     double energy() const override {
         if (m_ownOutputs) m_impl.system->prescribe(m_out);  // the track frames at the output time
-        const SimTK::State& s = outputState();
-        m_impl.system->realize(s, SimTK::Stage::Dynamics);
-        return m_impl.system->calcEnergy(s);
-    }
-
-    double jointQ(const std::string& joint) const override {
-        auto it = m_impl.jointMobod.find(joint);
-        if (it == m_impl.jointMobod.end()) throw InputError("no joint '" + joint + "'");
-        return it->second.mob.getOneQ(outputState(), it->second.k);
+        return SimbodyStateIntegrator::energy();
     }
 
   private:
@@ -395,14 +382,14 @@ class SimbodyIntegratorImpl : public SimbodyTimeIntegrator {
         }
         m_out.setTime(t);
     }
-    const SimTK::State& outputState() const { return m_ownOutputs ? m_out : m_integ->getState(); }
+    const SimTK::State& outputState() const override {
+        return m_ownOutputs ? m_out : m_integ->getState();
+    }
+    bool hasOutput() const override { return m_integ != nullptr; }
 
-    mb::Impl& m_impl;
     SolverSettings m_settings;
     std::string m_kind;
     std::unique_ptr<SimTK::Integrator> m_integ;
-    std::vector<double> m_spinAngles;  ///< at the last advanceTo (kept over a restart)
-    StateVector m_y;                   ///< the state of the last advanceTo
     long m_steps0 = 0;
     long m_evaluations = 0;           ///< right-hand-side (force) evaluations by this integrator
     bool m_ownOutputs = false;        ///< outputs interpolated here (see the file comment)
