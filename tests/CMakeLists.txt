@@ -15,6 +15,10 @@ bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cp
 bogie_add_test(test_scenario scenario/test_scenario.cpp)
 bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
+# bogie's SUNDIALS vector operations against Debian's NVECTOR_SERIAL (an internal header of src/)
+bogie_add_test(test_solver_vectors models/test_serial_vector_ops.cpp)
+target_include_directories(test_solver_vectors PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_solver_vectors PRIVATE SUNDIALS::nvecserial_static)
 bogie_add_test(test_sweep stability/test_sweep.cpp stability/test_grid_sweep.cpp)
 bogie_add_test(test_periodic_orbit stability/test_periodic_orbit.cpp)
 # The bogie's bifurcation diagrams (2-3 minutes): label 'long', so that the sanitizer pass of

@@ -19,6 +19,7 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/models/time_integrator.h"
+#include "serial_vector_ops.h"
 
 namespace bogie {
 
@@ -151,9 +152,13 @@ class SundialsIntegrator : public TimeIntegrator {
         m_out = StateVector::Zero(m_data.n);
         if (SUNContext_Create(nullptr, &m_ctx) != 0) throw SolverError("SUNContext_Create failed");
         m_y = N_VNew_Serial(m_data.n, m_ctx);
+        // optimised vector operations (Debian's NVECTOR_SERIAL is built without optimisation;
+        // serial_vector_ops.h): every solver vector is cloned from m_y and inherits them
+        useOptimisedSerialOps(m_y);
         // absolute tolerance per state: atol for positions, atol x rateScale for states in units
         // per second
         m_atol = N_VNew_Serial(m_data.n, m_ctx);
+        useOptimisedSerialOps(m_atol);
         for (int i = 0; i < m_data.n; ++i) {
             const std::string& u = model.layout()[i].unit;
             const bool perSecond = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0;
