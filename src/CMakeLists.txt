@@ -51,14 +51,15 @@ target_link_libraries(bogie_track PUBLIC bogie_common)
 bogie_library(bogie_models
   models/bogie_model.cpp
   models/reference/reference_model.cpp
+  models/dense_solver_ops.cpp
   models/serial_vector_ops.cpp
   models/sundials_integrator.cpp)
 target_link_libraries(bogie_models PUBLIC bogie_contact bogie_track
   PRIVATE SUNDIALS::arkode_static SUNDIALS::cvodes_static SUNDIALS::nvecserial_static
     SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static)
-# serial_vector_ops.cpp promises NVECTOR_SERIAL's arithmetic bit for bit: no fused multiply-add
+# serial_vector_ops.cpp and dense_solver_ops.cpp promise SUNDIALS' arithmetic bit for bit: no fused multiply-add
 # contraction even where a target has FMA.
-set_source_files_properties(models/serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(models/serial_vector_ops.cpp models/dense_solver_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # SUNDIALS is linked statically and its symbols are kept out of every executable's dynamic symbol
 # table: Simbody's libSimTKmath bundles an older CPodes/N_Vector with the same N_V* names, and a
 # shared SUNDIALS 6 in the same process would capture CPodes' calls (CPodeInit aborts). Static

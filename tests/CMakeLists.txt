@@ -15,10 +15,12 @@ bogie_add_test(test_rsgeo rsgeo/test_rsgeo_table.cpp rsgeo/test_table_summary.cp
 bogie_add_test(test_scenario scenario/test_scenario.cpp)
 bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
-# bogie's SUNDIALS vector operations against Debian's NVECTOR_SERIAL (an internal header of src/)
-bogie_add_test(test_solver_vectors models/test_serial_vector_ops.cpp)
+# bogie's SUNDIALS vector, matrix and LU operations against Debian's (internal headers of src/)
+bogie_add_test(test_solver_vectors models/test_serial_vector_ops.cpp
+  models/test_dense_solver_ops.cpp)
 target_include_directories(test_solver_vectors PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(test_solver_vectors PRIVATE SUNDIALS::nvecserial_static)
+target_link_libraries(test_solver_vectors PRIVATE SUNDIALS::nvecserial_static
+  SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static)
 bogie_add_test(test_sweep stability/test_sweep.cpp stability/test_grid_sweep.cpp)
 bogie_add_test(test_periodic_orbit stability/test_periodic_orbit.cpp)
 # The bogie's bifurcation diagrams (2-3 minutes): label 'long', so that the sanitizer pass of

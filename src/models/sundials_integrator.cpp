@@ -19,6 +19,7 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/models/time_integrator.h"
+#include "dense_solver_ops.h"
 #include "serial_vector_ops.h"
 
 namespace bogie {
@@ -167,6 +168,7 @@ class SundialsIntegrator : public TimeIntegrator {
         }
         m_A = SUNDenseMatrix(m_data.n, m_data.n, m_ctx);
         m_LS = SUNLinSol_Dense(m_y, m_A, m_ctx);
+        useOptimisedDenseOps(m_A, m_LS);  // Debian's are unoptimised too (dense_solver_ops.h)
     }
     ~SundialsIntegrator() override {
         freeMem();
