@@ -97,6 +97,7 @@ target_link_libraries(bogie_analysis PUBLIC bogie_models PRIVATE PkgConfig::FFTW
 
 bogie_library(bogie_io
   io/csv_writer.cpp
+  io/significant_digits.cpp
   io/csv_reader.cpp
   io/animation.cpp
   io/gnuplot.cpp

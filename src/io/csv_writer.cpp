@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "bogie/common/errors.h"
+#include "bogie/io/significant_digits.h"
 
 namespace bogie {
 
@@ -70,12 +71,10 @@ void CsvWriter::addRow(const std::vector<std::string>& text, const std::vector<d
     char buf[40];
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i == 0 && !text.empty()) m_buffer += ',';
-        // std::to_chars (shortest round-trip machinery, no locale) is several times faster than
-        // snprintf; the output is the same as %.<digits>g.
-        const auto res =
-            std::to_chars(buf, buf + sizeof buf, values[i], std::chars_format::general, m_digits);
+        // the same characters as %.<digits>g (std::to_chars), faster (significant_digits.h)
+        const char* end = writeSignificantDigits(buf, buf + sizeof buf, values[i], m_digits);
         if (i) m_buffer += ',';
-        m_buffer.append(buf, static_cast<std::size_t>(res.ptr - buf));
+        m_buffer.append(buf, static_cast<std::size_t>(end - buf));
     }
     for (std::size_t i = 0; i < trailing.size(); ++i) {
         if (i || !text.empty() || !values.empty()) m_buffer += ',';

@@ -1,0 +1,105 @@
+// %.Pg formatting with a fast exact path; see significant_digits.h for the error bound.
+
+#include "bogie/io/significant_digits.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace bogie {
+
+namespace {
+
+// 10^0 .. 10^22: every one exact in a double
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr std::uint64_t kPow10Int[] = {
+    1,        10,        100,        1000,        10000,        100000,       1000000,
+    10000000, 100000000, 1000000000, 10000000000, 100000000000, 1000000000000};
+constexpr int kFastMaxDigits = 12;
+constexpr double kTieMargin = 1e-3;  // >> 10^12 2^-53 = 1.1e-4, the scaled value's error bound
+
+// The `digits` significant digits of ax > 0 as an integer N in [10^(digits-1), 10^digits) and its
+// decimal exponent e10 (ax ~ N 10^(e10 - digits + 1)); false where the fast path cannot decide.
+bool fastDigits(double ax, int digits, std::uint64_t& N, int& e10) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &ax, sizeof bits);
+    const int e2 = static_cast<int>(bits >> 52) - 1023;  // ax in [2^e2, 2^(e2+1)), ax normal
+    e10 = (e2 * 78913) >> 18;  // floor(e2 log10 2) <= log10(ax), 78913 / 2^18 ~ log10 2
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        const int k = digits - 1 - e10;
+        if (k > 22 || k < -22) return false;
+        const double s = k >= 0 ? ax * kPow10[k] : ax / kPow10[-k];
+        if (s >= kPow10[digits]) {
+            ++e10;
+            continue;
+        }
+        if (s < kPow10[digits - 1]) {
+            --e10;
+            continue;
+        }
+        const auto whole = static_cast<std::int64_t>(s);     // floor: 0 < s < 2^53
+        const double frac = s - static_cast<double>(whole);  // exact
+        if (std::fabs(frac - 0.5) < kTieMargin) return false;
+        N = static_cast<std::uint64_t>(whole) + (frac > 0.5 ? 1 : 0);
+        if (N == kPow10Int[digits]) {  // 9.99..95 -> 10.0
+            N = kPow10Int[digits - 1];
+            ++e10;
+        }
+        return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+char* writeSignificantDigits(char* first, char* last, double x, int digits) {
+    std::uint64_t N = 0;
+    int e10 = 0;
+    const double ax = std::fabs(x);
+    if (digits < 1 || digits > kFastMaxDigits || !(ax >= 1e-11 && ax < 1e33) || last - first < 32 ||
+        !fastDigits(ax, digits, N, e10)) {
+        return std::to_chars(first, last, x, std::chars_format::general, digits).ptr;
+    }
+    char d[kFastMaxDigits];
+    for (int i = digits; i > 1; i -= 2) {  // two digits a division
+        const auto q = static_cast<unsigned>(N % 100);
+        N /= 100;
+        d[i - 1] = static_cast<char>('0' + q % 10);
+        d[i - 2] = static_cast<char>('0' + q / 10);
+    }
+    if (digits % 2) d[0] = static_cast<char>('0' + N);
+    int n = digits;  // significant digits kept: %g drops trailing zeros
+    while (n > 1 && d[n - 1] == '0') --n;
+    char* p = first;
+    if (std::signbit(x)) *p++ = '-';
+    if (e10 < -4 || e10 >= digits) {  // scientific: d.ddde+XX
+        *p++ = d[0];
+        if (n > 1) {
+            *p++ = '.';
+            for (int i = 1; i < n; ++i) *p++ = d[i];
+        }
+        *p++ = 'e';
+        int e = e10;
+        *p++ = e < 0 ? '-' : '+';
+        if (e < 0) e = -e;
+        if (e >= 100) *p++ = static_cast<char>('0' + e / 100);
+        *p++ = static_cast<char>('0' + e / 10 % 10);
+        *p++ = static_cast<char>('0' + e % 10);
+    } else if (e10 >= 0) {  // ddd.ddd
+        for (int i = 0; i <= e10; ++i) *p++ = d[i];
+        if (n > e10 + 1) {
+            *p++ = '.';
+            for (int i = e10 + 1; i < n; ++i) *p++ = d[i];
+        }
+    } else {  // 0.000ddd
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -e10 - 1; ++i) *p++ = '0';
+        for (int i = 0; i < n; ++i) *p++ = d[i];
+    }
+    return p;
+}
+
+}  // namespace bogie
