@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 
 #include "bogie/common/atomic_file.h"
 #include "bogie/common/errors.h"
@@ -24,18 +25,32 @@ constexpr std::array<double RsgeoRow::*, kRsgeoColumns> kMembers = {
     &RsgeoRow::aw_m, &RsgeoRow::r_m,  &RsgeoRow::C11,       &RsgeoRow::C22, &RsgeoRow::C23,
     &RsgeoRow::zR_m, &RsgeoRow::q0_m, &RsgeoRow::aR_m};
 
-std::vector<std::string> splitWhitespace(const std::string& line) {
-    std::vector<std::string> tokens;
-    std::istringstream in(line);
-    std::string tok;
-    while (in >> tok) tokens.push_back(tok);
-    return tokens;
+// The whitespace-separated tokens of [begin, end), as views into the line.
+void splitWhitespace(const char* begin, const char* end, std::vector<std::string_view>& tokens) {
+    tokens.clear();
+    const char* p = begin;
+    while (p < end) {
+        while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+        const char* start = p;
+        while (p < end && !std::isspace(static_cast<unsigned char>(*p))) ++p;
+        if (p > start) tokens.emplace_back(start, static_cast<std::size_t>(p - start));
+    }
 }
 
-// Parses a whole token as a double (strtod must consume every character).
-bool parseNumber(const std::string& tok, double& value) {
+// Parses a whole token as a double (strtod must consume every character). The token is copied
+// into a NUL-terminated buffer first: strtod reads until a character that is not part of a number.
+bool parseNumber(std::string_view tok, double& value) {
     if (tok.empty()) return false;
-    const char* begin = tok.c_str();
+    char buffer[64];
+    std::string longToken;
+    const char* begin = buffer;
+    if (tok.size() < sizeof buffer) {
+        std::memcpy(buffer, tok.data(), tok.size());
+        buffer[tok.size()] = '\0';
+    } else {
+        longToken.assign(tok);
+        begin = longToken.c_str();
+    }
     char* end = nullptr;
     errno = 0;
     value = std::strtod(begin, &end);
@@ -95,21 +110,31 @@ RsgeoTable RsgeoTable::read(const std::string& path) {
     std::string line;
     int lineNo = 0;
     bool dataStarted = false;
+    std::vector<std::string_view> tokens;
+    double values[kRsgeoColumns];
+    bool parsed[kRsgeoColumns];
     while (std::getline(in, line)) {
         ++lineNo;
         const auto hash = line.find('#');
-        const std::string content = hash == std::string::npos ? line : line.substr(0, hash);
-        const auto tokens = splitWhitespace(content);
+        const std::size_t length = hash == std::string::npos ? line.size() : hash;
+        splitWhitespace(line.data(), line.data() + length, tokens);
         if (tokens.empty()) continue;
+        // each token parsed once: the row's values, and whether the line is numeric at all
         int numeric = 0;
-        for (const auto& t : tokens) {
-            double v;
-            if (parseNumber(t, v)) ++numeric;
+        for (std::size_t c = 0; c < tokens.size(); ++c) {
+            double v = 0;
+            const bool ok = parseNumber(tokens[c], v);
+            numeric += ok ? 1 : 0;
+            if (c < static_cast<std::size_t>(kRsgeoColumns)) {
+                values[c] = v;
+                parsed[c] = ok;
+            }
         }
         if (numeric == 0 && !dataStarted) continue;  // header line (e.g. quoted Fortran names)
         if (numeric == 0) {
             throw InputError(path, lineNo,
-                             "text line after the numeric data started ('" + tokens.front() +
+                             "text line after the numeric data started ('" +
+                                 std::string(tokens.front()) +
                                  "'); header lines must come before the first row, or start "
                                  "with '#'");
         }
@@ -123,17 +148,17 @@ RsgeoTable RsgeoTable::read(const std::string& path) {
         }
         RsgeoRow row;
         for (int c = 0; c < kRsgeoColumns; ++c) {
-            double v = 0;
-            if (!parseNumber(tokens[c], v)) {
+            if (!parsed[c]) {
                 throw InputError(path, lineNo,
-                                 "non-numeric token '" + tokens[c] + "' in column " +
+                                 "non-numeric token '" + std::string(tokens[c]) + "' in column " +
                                      std::to_string(c + 1) + " (" + rsgeoColumnNames()[c] +
                                      "); every cell of a data row must be a number");
             }
+            const double v = values[c];
             if (!std::isfinite(v)) {
                 throw InputError(path, lineNo,
                                  std::string("column ") + std::to_string(c + 1) + " (" +
-                                     rsgeoColumnNames()[c] + ") is " + tokens[c] +
+                                     rsgeoColumnNames()[c] + ") is " + std::string(tokens[c]) +
                                      "; every value must be finite");
             }
             row.*kMembers[c] = v;
