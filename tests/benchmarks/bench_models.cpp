@@ -1,7 +1,9 @@
 // Both models side by side: simulated seconds per wall second for 10 s of straight track at
 // 130 m/s (hunting) from q1 = 1 mm, report parameters, report-equivalent table, no output files
 // (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS ARKODE ERKStep
-// (Dormand-Prince, the default) and CVODE BDF, the argument k giving rtol 1e-k;
+// Bogacki-Shampine (erk3, the shipped scenarios': rtol 1e-k, atol 1e-(k+1)), Dormand-Prince
+// (erk, the model's default without a solver key: atol 1e-9) and CVODE BDF (atol 1e-9), the
+// argument k giving rtol 1e-k;
 // multibody: ARKODE ERKStep Bogacki-Shampine (erk3, the default: rtol 1e-k, atol 1e-(k+1)) over
 // the Simbody state, Simbody's RK Merson (its former default, rtol 1e-6) and CPodes (BDF); the
 // full car (models/full-car.urdf, 66 states, DYTSI's parameters, cubic table) from ws1_y = 1 mm.
@@ -78,9 +80,11 @@ void reference(benchmark::State& state, const char* solver) {
     SolverSettings s;
     s.name = solver;
     s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+    if (s.name == "erk3") s.atol = s.rtol / 10;
     auto integ = makeSundialsIntegrator(model, s);
     run(state, model, *integ);
 }
+void BM_Reference_ERK3(benchmark::State& state) { reference(state, "erk3"); }
 void BM_Reference_ERK(benchmark::State& state) { reference(state, "erk"); }
 void BM_Reference_BDF(benchmark::State& state) { reference(state, "bdf"); }
 
@@ -170,6 +174,7 @@ void BM_Rhs_FullCar(benchmark::State& state) {
 }  // namespace
 
 // Argument: -log10(rtol).
+BENCHMARK(BM_Reference_ERK3)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_ERK)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_ERK3)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);

@@ -298,6 +298,42 @@ TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
     EXPECT_LT(maxDiff, 5e-6) << "max |q1_bdf - q1_erk| = " << maxDiff;
 }
 
+// The shipped scenarios' solver (straight.yaml: erk3, ARKODE's Bogacki-Shampine 3(2), at rtol
+// 1e-6, atol 1e-7, rates x 100 1/s; on the Pareto front of the work-precision study) on the
+// README's main job (130 m/s, 10 s from q1 = 1 mm), against Dormand-Prince at rtol 1e-10,
+// atol 1e-12: q1's amplitude over the last second within 0.2 % and its frequency within 0.1 %,
+// the aims of issue 14 (measured 5.0318 against 5.0329 mm: 2.2e-4; 5.669 Hz both). The growth
+// from 1 mm to the cycle amplifies integration error, so a setting that costs accuracy shows here
+// (seen failing with rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %; 1e-4, 1e-5: 1.05 %).
+TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJob) {
+    const Scenario sc = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml");
+    ASSERT_EQ(sc.model, "reference");
+    ReferenceModel m(reportParams(), dytsi());
+    m.setProgram(straight(sc.speed_mps));
+    StateVector y0 = reportState();
+    y0[st::q1] = 1e-3;
+    SolverSettings tight;
+    tight.name = "erk";
+    tight.rtol = 1e-10;
+    tight.atol = 1e-12;
+    double amplitude[2], frequency[2];
+    int k = 0;
+    for (const SolverSettings& s : {sc.solver, tight}) {
+        auto integ = makeSundialsIntegrator(m, s);
+        TrajectoryRecorder rec;
+        const SimulationResult r = runSimulation(m, *integ, 0.0, y0, 10.0, 1e-3, &rec);
+        ASSERT_FALSE(r.derailed) << r.derailmentMessage;
+        amplitude[k] = halfRange(rec.t, rec.series(st::q1), 9.0, 10.0);
+        frequency[k] = crossingFrequency(rec.t, rec.series(st::q1), 9.0, 10.0);
+        ++k;
+    }
+    EXPECT_GT(amplitude[1], 4e-3);  // the limit cycle, not a decay
+    EXPECT_NEAR(amplitude[0] / amplitude[1], 1.0, 2e-3)
+        << sc.solver.name << ": " << amplitude[0] << " m against " << amplitude[1] << " m";
+    EXPECT_NEAR(frequency[0] / frequency[1], 1.0, 1e-3)
+        << sc.solver.name << ": " << frequency[0] << " Hz against " << frequency[1] << " Hz";
+}
+
 // The rates' absolute tolerance is atol x rateScale_per_s (time_integrator.h): weighing them by the
 // top of the hunting band (100 1/s) stops the solver resolving the um-amplitude 230-280 Hz contact
 // modes. The README's main job (130 m/s, 10 s from q1 = 1 mm, rtol 1e-8, atol 1e-9), at 100 and

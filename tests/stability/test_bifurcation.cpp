@@ -249,6 +249,27 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
     EXPECT_NEAR(branches.number(first, "q1_amplitude_m"), attractor, 0.005 * attractor);
 }
 
+// The README's fold of the report's model on straight track (`bogie bifurcation straight.yaml
+// --stop-at-fold`): 53.63 m/s (4.698 Hz), 40 orbits from 130 m/s. This model's fold depends on the
+// branch's path (the attractor's jump at 93.3 m/s is re-settled by simulation, README), so the
+// job's time-domain runs keep Dormand-Prince at rtol 1e-8 / atol 1e-9 where the scenario names
+// erk3 at 1e-6 for its simulations (precisionFlowSolver; seen failing with the job's runs on the
+// scenario's erk3: 53.56 m/s, 39 orbits). Tolerance 0.01 m/s: the fold is printed to 0.01 m/s.
+// About 45 s on 2 threads.
+TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
+    bogie::test::TempDir dir;
+    const Scenario s = loadScenario(kStraight);
+    ModelSetup m = buildModel(s);
+    BifurcationOptions o;
+    o.stopAtFold = true;
+    o.plots = false;
+    const BifurcationReport r = bifurcationDiagram(m, s, dir.path(), o);
+    ASSERT_TRUE(r.foldFound) << r.stopReason;
+    EXPECT_NEAR(r.fold_mps, 53.63, 0.01);
+    EXPECT_NEAR(r.foldFrequency_Hz, 4.698, 0.001);
+    EXPECT_THAT(r.json.value("integrator", std::string()), ::testing::HasSubstr("Dormand-Prince"));
+}
+
 // `sweep critical-speeds --method continuation` (sweep.h), two radii at 2 deg.
 // R = 2000 m (the report's hysteresis case): the point's nonlinear critical speed is the fold of
 // the hunting cycle, continued from the state the ramp started from (60.04 m/s): measured
