@@ -8,5 +8,5 @@ track: {radius_m: 1000, superelevation_deg: 2}
 speed_mps: 30
 end_time_s: 10
 output_step_s: 0.001
-solver: {name: erk3, rtol: 1.0e-6, atol: 1.0e-7}
+solver: {name: erk, rtol: 1.0e-8}
 simbody_solver: {name: erk3, rtol: 1.0e-5, atol: 1.0e-6}   # used by --model simbody

@@ -191,15 +191,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         y0[lat] += 1e-3;
     }
     const double settle = s.endTime_s > 0 ? s.endTime_s : 10.0;
-    // The cycle a run at speed v settles on from y (findStartCycle with the job's settings; the
-    // reference model's erk3 as erk at rtol 1e-8: precisionFlowSolver).
-    std::unique_ptr<TimeIntegrator> precisionHolder;
-    TimeIntegrator& settleIntegrator = precisionFlowIntegrator(m, precisionHolder);
-    rep.json["integrator"] = settleIntegrator.name();
+    // The cycle a run at speed v settles on from y (findStartCycle with the job's settings).
     auto settleAt = [&](double v, const Eigen::VectorXd& y) {
         OperatingPoint at = base;
         at.speed_mps = v;
-        return findStartCycle(*m.model, settleIntegrator, at, y, settle, section, sectionValue,
+        return findStartCycle(*m.model, *m.integrator, at, y, settle, section, sectionValue,
                               detector.threshold_m);
     };
     say("settling on the hunting cycle at " + fmt("%.2f", from) + " m/s for " +

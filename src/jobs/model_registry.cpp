@@ -90,13 +90,7 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 }
 
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s) {
-    // the reference model: an explicit solver (erk3, the shipped scenarios', or erk) -> CVODE
-    // BDF at rtol 1e-8 / atol 1e-9 or tighter (the settings its smooth flows were measured with)
-    if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) {
-        s.name = "bdf";
-        s.rtol = std::min(s.rtol, 1e-8);
-        s.atol = std::min(s.atol, 1e-9);
-    }
+    if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) s.name = "bdf";
     // the multibody model: any SUNDIALS name (erk3, its default, erk; an implicit name, which
     // the multibody model replaces with erk3) -> Simbody's RK Merson
     if (modelKind == "simbody" && isSundialsSolver(s.name)) {
@@ -113,22 +107,6 @@ TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrat
         holder = makeSimbodyIntegrator(static_cast<MultibodyModel&>(*m.model), smooth);
     else
         holder = makeSundialsIntegrator(*m.model, smooth);
-    return *holder;
-}
-
-SolverSettings precisionFlowSolver(const std::string& modelKind, SolverSettings s) {
-    if (modelKind == "reference" && s.name == "erk3") {
-        s.name = "erk";
-        s.rtol = std::min(s.rtol, 1e-8);
-        s.atol = std::min(s.atol, 1e-9);
-    }
-    return s;
-}
-
-TimeIntegrator& precisionFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder) {
-    const SolverSettings precise = precisionFlowSolver(m.kind, m.solver);
-    if (precise.name == m.solver.name) return *m.integrator;
-    holder = makeSundialsIntegrator(*m.model, precise);  // the reference model only (above)
     return *holder;
 }
 

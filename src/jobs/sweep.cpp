@@ -111,9 +111,8 @@ std::string pointDir(const std::string& dir, double R) {
 }
 
 // The largest wheelset lateral half peak-to-peak over the last second of `duration_s` at the
-// constant speed `speed_mps` from `y` (the full model; the scenario's solver as the bifurcation
-// job's checks run it: precisionFlowSolver); NaN and `why` set when the run derails or the
-// solver fails.
+// constant speed `speed_mps` from `y` (the full model, the scenario's solver); NaN and `why` set
+// when the run derails or the solver fails.
 double amplitudeAfter(ModelSetup& m, const Scenario& sc, const StateVector& y, double speed_mps,
                       double duration_s, std::string& why) {
     OperatingProgram hold;
@@ -121,10 +120,8 @@ double amplitudeAfter(ModelSetup& m, const Scenario& sc, const StateVector& y, d
     hold.start.speed_mps = speed_mps;
     m.model->setProgram(hold);
     TrajectoryRecorder rec;
-    std::unique_ptr<TimeIntegrator> holder;
-    TimeIntegrator& integrator = precisionFlowIntegrator(m, holder);
     const SimulationResult r =
-        runSimulation(*m.model, integrator, 0.0, y, duration_s, sc.outputStep_s, &rec);
+        runSimulation(*m.model, *m.integrator, 0.0, y, duration_s, sc.outputStep_s, &rec);
     if (r.derailed || r.solverFailed) {
         why = r.derailed ? "derailed: " + r.derailmentMessage : "solver failed: " + r.solverMessage;
         return std::nan("");

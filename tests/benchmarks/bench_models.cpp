@@ -1,8 +1,8 @@
 // Both models side by side: simulated seconds per wall second for 10 s of straight track at
 // 130 m/s (hunting) from q1 = 1 mm, report parameters, report-equivalent table, no output files
 // (the output loop runs at 10 ms with no observer). Reference model: SUNDIALS ARKODE ERKStep
-// Bogacki-Shampine (erk3, the shipped scenarios': rtol 1e-k, atol 1e-(k+1)), Dormand-Prince
-// (erk, the model's default without a solver key: atol 1e-9) and CVODE BDF (atol 1e-9), the
+// Dormand-Prince (erk, the default, atol 1e-9), Bogacki-Shampine (erk3 at rtol 1e-k, atol
+// 1e-(k+1): faster, not the default, README "Work precision") and CVODE BDF (atol 1e-9), the
 // argument k giving rtol 1e-k;
 // multibody: ARKODE ERKStep Bogacki-Shampine (erk3, the default: rtol 1e-k, atol 1e-(k+1)) over
 // the Simbody state, Simbody's RK Merson (its former default, rtol 1e-6) and CPodes (BDF); the
@@ -174,8 +174,8 @@ void BM_Rhs_FullCar(benchmark::State& state) {
 }  // namespace
 
 // Argument: -log10(rtol).
-BENCHMARK(BM_Reference_ERK3)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_ERK)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Reference_ERK3)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_ERK3)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_RKMerson)->Arg(6)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);

@@ -80,8 +80,8 @@ TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
     EXPECT_GE(run["rhs_evaluations"].get<long>(), 3 * run["steps"].get<long>());
     const auto rr = nlohmann::json::parse(bogie::test::readFile(d.file("ref/run.json")));
     EXPECT_THAT(rr["solver"]["name"].get<std::string>(), HasSubstr("bdf"));
-    EXPECT_EQ(rr["solver"]["rtol"].get<double>(), 1e-6);  // straight.yaml's
-    EXPECT_EQ(rr["solver"]["atol"].get<double>(), 1e-7);
+    EXPECT_EQ(rr["solver"]["rtol"].get<double>(), 1e-8);
+    EXPECT_EQ(rr["solver"]["atol"].get<double>(), 1e-9);
 }
 
 TEST(CliSimbody, YawDamperModelFileAndSolverFromTheCommandLine) {

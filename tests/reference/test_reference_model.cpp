@@ -4,9 +4,11 @@
 
 #include <cmath>
 
+#include "bogie/analysis/nonlinear_critical.h"
 #include "bogie/analysis/signal.h"
 #include "bogie/analysis/simulation.h"
 #include "bogie/common/errors.h"
+#include "bogie/jobs/stability_jobs.h"
 #include "bogie/models/reference_model.h"
 #include "bogie/scenario/scenario.h"
 #include "support/reductions.h"
@@ -298,13 +300,13 @@ TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
     EXPECT_LT(maxDiff, 5e-6) << "max |q1_bdf - q1_erk| = " << maxDiff;
 }
 
-// The shipped scenarios' solver (straight.yaml: erk3, ARKODE's Bogacki-Shampine 3(2), at rtol
-// 1e-6, atol 1e-7, rates x 100 1/s; on the Pareto front of the work-precision study) on the
-// README's main job (130 m/s, 10 s from q1 = 1 mm), against Dormand-Prince at rtol 1e-10,
-// atol 1e-12: q1's amplitude over the last second within 0.2 % and its frequency within 0.1 %,
-// the aims of issue 14 (measured 5.0318 against 5.0329 mm: 2.2e-4; 5.669 Hz both). The growth
-// from 1 mm to the cycle amplifies integration error, so a setting that costs accuracy shows here
-// (seen failing with rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %; 1e-4, 1e-5: 1.05 %).
+// The shipped scenarios' solver (straight.yaml: erk, ARKODE's Dormand-Prince 5(4), at rtol 1e-8,
+// atol 1e-9, rates x 100 1/s) on the README's main job (130 m/s, 10 s from q1 = 1 mm), against
+// the same method at rtol 1e-10, atol 1e-12: q1's amplitude over the last second within 0.2 % and
+// its frequency within 0.1 %, the aims of issue 14 (measured 5.0330 against 5.0329 mm; 5.669 Hz
+// both). The growth from 1 mm to the cycle amplifies integration error, so a setting that costs
+// accuracy shows here (seen failing with erk3 at rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %;
+// 1e-4, 1e-5: 1.05 %).
 TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJob) {
     const Scenario sc = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml");
     ASSERT_EQ(sc.model, "reference");
@@ -332,6 +334,46 @@ TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJ
         << sc.solver.name << ": " << amplitude[0] << " m against " << amplitude[1] << " m";
     EXPECT_NEAR(frequency[0] / frequency[1], 1.0, 1e-3)
         << sc.solver.name << ": " << frequency[0] << " Hz against " << frequency[1] << " Hz";
+}
+
+// The shipped scenario's solver follows the report's model (no contact damping) down a slow ramp
+// as the rtol 1e-10 run does: at -0.05 m/s per s from the hunting attractor at 56 m/s the
+// collapse is where the chattering attractor ends (README *Bifurcation diagram*: the undamped
+// 246-266 Hz contact modes are excited on the cycle and keep it alive below the orbit's fold).
+// Within 0.1 m/s, the aim for a nonlinear critical speed (measured 54.09 against 54.06 m/s).
+// The reason erk3 is not the reference model's default: Bogacki-Shampine's step sits at its
+// stability limit on those modes and damps them numerically, and its ramp collapses where the
+// damped model's does (53.43 m/s at every erk3 tolerance from 1e-6 / 1e-7 to 1e-7 / 1e-8; seen
+// failing with straight.yaml's solver set to erk3).
+TEST(ReferenceModelDynamics, ShippedScenarioSolverFollowsTheUndampedSlowRampAsTheTightRun) {
+    const Scenario sc =
+        loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml",
+                     {"initial.from=" BOGIE_TEST_DIR "/data/hunting-60mps-state.csv"});
+    ReferenceModel m(reportParams(), dytsi());
+    const StateVector y0 = initialState(sc, m.layout());
+    SolverSettings tight = sc.solver;
+    tight.rtol = 1e-10;
+    tight.atol = 1e-12;
+    double collapse[2];
+    int k = 0;
+    for (const SolverSettings& s : {sc.solver, tight}) {
+        auto integ = makeSundialsIntegrator(m, s);
+        NonlinearSearchSettings
+            ns;  // as `critical-speed --nonlinear --start-speed 56 --rate -0.05`
+        ns.start = sc.program().start;
+        ns.start.speed_mps = 56;
+        ns.settle_s = sc.analysis.settle_s;
+        ns.rate_mps2 = -0.05;
+        ns.minSpeed_mps = sc.analysis.minSpeed_mps;
+        ns.outputStep_s = sc.outputStep_s;
+        ns.detector = huntingDetectorOf(sc, m.layout());
+        const NonlinearCriticalResult r = findNonlinearCriticalSpeed(m, *integ, y0, ns);
+        ASSERT_TRUE(r.huntingAtStart);
+        ASSERT_TRUE(r.found);
+        collapse[k++] = r.speed_mps;
+    }
+    EXPECT_NEAR(collapse[0], collapse[1], 0.1) << sc.solver.name << ": collapse at " << collapse[0]
+                                               << " m/s, rtol 1e-10 at " << collapse[1];
 }
 
 // The rates' absolute tolerance is atol x rateScale_per_s (time_integrator.h): weighing them by the

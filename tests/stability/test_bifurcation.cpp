@@ -251,11 +251,10 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
 
 // The README's fold of the report's model on straight track (`bogie bifurcation straight.yaml
 // --stop-at-fold`): 53.63 m/s (4.698 Hz), 40 orbits from 130 m/s. This model's fold depends on the
-// branch's path (the attractor's jump at 93.3 m/s is re-settled by simulation, README), so the
-// job's time-domain runs keep Dormand-Prince at rtol 1e-8 / atol 1e-9 where the scenario names
-// erk3 at 1e-6 for its simulations (precisionFlowSolver; seen failing with the job's runs on the
-// scenario's erk3: 53.56 m/s, 39 orbits). Tolerance 0.01 m/s: the fold is printed to 0.01 m/s.
-// About 45 s on 2 threads.
+// branch's path (the attractor's jump at 93.3 m/s is re-settled by simulation, README), and so on
+// the solver of the job's time-domain runs, the scenario's (seen failing with erk3 at rtol 1e-6,
+// atol 1e-7 in straight.yaml: 53.56 m/s, 39 orbits). Tolerance 0.01 m/s: the fold is printed to
+// 0.01 m/s. About 45 s on 2 threads.
 TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     bogie::test::TempDir dir;
     const Scenario s = loadScenario(kStraight);

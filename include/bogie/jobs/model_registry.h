@@ -65,28 +65,16 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 
 /// The solver for flows that must be smooth functions of their start state (the settling run that
 /// seeds Newton for an equilibrium, the bifurcation job's shooting flows and orbit recordings):
-/// `s` itself, except for the explicit SUNDIALS solvers (erk3, the shipped scenarios' solver of
-/// both models; erk), whose step-size control makes them rough (README "The reference model"):
-/// then CVODE BDF at rtol 1e-8 / atol 1e-9 or tighter (reference model); for the multibody
-/// model every SUNDIALS name gives Simbody's RK Merson at rtol 1e-6 or tighter (the solvers those
+/// `s` itself, except for the explicit SUNDIALS solvers (erk, erk3: the defaults of the
+/// reference and the multibody model), whose step-size control makes them rough (README "The
+/// reference model"): then CVODE BDF at the same tolerances (reference model); for the multibody
+/// model every SUNDIALS name gives Simbody's RK Merson at rtol 1e-6 or tighter (the solver those
 /// flows were measured with).
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s);
 
 /// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) the
 /// smooth one made into `holder`.
 TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder);
-
-/// The solver of the bifurcation job's time-domain runs (the start cycle, the attractor after a
-/// jump, the fold's checks by simulation), which locate a fold to 0.01 m/s: `s` itself, except
-/// the reference model's erk3 (Bogacki-Shampine 3(2), on the Pareto front at the shipped
-/// scenarios' rtol 1e-6 / atol 1e-7 for simulations and ramps), which becomes erk
-/// (Dormand-Prince 5(4), the efficient one at tight tolerances) at rtol 1e-8 / atol 1e-9 or
-/// tighter: the settings the bifurcation results of the README were measured with.
-SolverSettings precisionFlowSolver(const std::string& modelKind, SolverSettings s);
-
-/// The integrator for those runs on `m`'s model: m's own, or (precisionFlowSolver differs) the
-/// one made into `holder`.
-TimeIntegrator& precisionFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrator>& holder);
 
 /// @param modelOverride non-empty: use this model instead of the scenario's.
 /// @throws InputError for unknown names or bad files.
