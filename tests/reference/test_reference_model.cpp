@@ -53,6 +53,14 @@ struct Solver {
     double rtol, atol;
 };
 
+SolverSettings settingsOf(const Solver& solver) {
+    SolverSettings s;
+    s.name = solver.name;
+    s.rtol = solver.rtol;
+    s.atol = solver.atol;
+    return s;
+}
+
 // The largest difference of q1 between two solvers over 2 s on the 130 m/s limit cycle (report
 // parameters), both from the same state on it (reached by a 6 s run from q1 = 1 mm).
 double q1DifferenceOnTheCycle(const Solver& a, const Solver& b) {
@@ -232,10 +240,7 @@ TEST(ReferenceModelDynamics, DerailmentEndsTheRunInBoundedWork) {
     m.setProgram(straight(130));
     StateVector y0 = reportState();
     y0[st::q1] = 1e-3;
-    SolverSettings s;
-    s.name = "bdf";
-    s.rtol = 1e-8;
-    s.atol = 1e-9;
+    SolverSettings s = settingsOf({"bdf", 1e-8, 1e-9});
     s.rateScale_per_s = 100;
     s.maxSteps = 300000;
     auto integ = makeSundialsIntegrator(m, s);
@@ -314,10 +319,7 @@ TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJ
     m.setProgram(straight(sc.speed_mps));
     StateVector y0 = reportState();
     y0[st::q1] = 1e-3;
-    SolverSettings tight;
-    tight.name = "erk";
-    tight.rtol = 1e-10;
-    tight.atol = 1e-12;
+    const SolverSettings tight = settingsOf({"erk", 1e-10, 1e-12});
     double amplitude[2], frequency[2];
     int k = 0;
     for (const SolverSettings& s : {sc.solver, tight}) {
