@@ -131,8 +131,17 @@ SUNLinearSolverContent_Dense content(SUNLinearSolver S) {
     return static_cast<SUNLinearSolverContent_Dense>(S->content);
 }
 
+// setup and solve return what SUNLINSOL_DENSE 6.4.1 returns, in its order of checks
 int setup(SUNLinearSolver S, SUNMatrix A) {
-    if (!S || !A || !content(S)->pivots || !SM_COLS_D(A)) return SUNLS_MEM_NULL;
+    if (!S || !A) return SUNLS_MEM_NULL;
+    if (SUNMatGetID(A) != SUNMATRIX_DENSE) {
+        content(S)->last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
+    if (!SM_COLS_D(A) || !content(S)->pivots) {
+        content(S)->last_flag = SUNLS_MEM_FAIL;
+        return SUNLS_MEM_FAIL;
+    }
     content(S)->last_flag =
         luFactor(SM_COLS_D(A), SM_ROWS_D(A), SM_COLUMNS_D(A), content(S)->pivots);
     return content(S)->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
@@ -142,9 +151,9 @@ int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double) {
     if (!S || !A || !x || !b) return SUNLS_MEM_NULL;
     N_VScale(1.0, b, x);
     double* xd = N_VGetArrayPointer(x);
-    if (!xd || !SM_COLS_D(A) || !content(S)->pivots) {
-        content(S)->last_flag = SUNLS_MEM_NULL;
-        return SUNLS_MEM_NULL;
+    if (!SM_COLS_D(A) || !xd || !content(S)->pivots) {
+        content(S)->last_flag = SUNLS_MEM_FAIL;
+        return SUNLS_MEM_FAIL;
     }
     luSolve(SM_COLS_D(A), SM_ROWS_D(A), content(S)->pivots, xd);
     content(S)->last_flag = SUNLS_SUCCESS;

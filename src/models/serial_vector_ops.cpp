@@ -182,31 +182,15 @@ sunbooleantype inverseTest(N_Vector x, N_Vector z) {
     return noZero;
 }
 
-// z = sum_i c_i X_i, accumulated term by term (NVECTOR_SERIAL's fused loop order)
+// z = sum_i c_i X_i as SUNDIALS' generic N_VLinearCombination computes it when a vector has no
+// fused operation (Debian's vectors: fused operations off): z = c_0 X_0, then z += c_i X_i term
+// by term (N_VLinearSum(c_i, X_i, 1, z, z), an axpy). NVECTOR_SERIAL's own fused version differs
+// for two terms with c_0 = +-c_1 (it takes N_VLinearSum's c (x +- y) cases); this one keeps what
+// the solvers computed before.
 int linearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
     if (nvec < 1) return -1;
-    if (nvec == 1) {
-        scale(c[0], X[0], z);
-        return 0;
-    }
-    if (nvec == 2) {
-        linearSum(c[0], X[0], c[1], X[1], z);
-        return 0;
-    }
-    const Index n = length(z);
-    double* zd = data(z);
-    if (X[0] == z) {
-        if (c[0] != 1.0)
-            for (Index j = 0; j < n; ++j) zd[j] *= c[0];
-    } else {
-        const double* xd = data(X[0]);
-        for (Index j = 0; j < n; ++j) zd[j] = c[0] * xd[j];
-    }
-    for (int i = 1; i < nvec; ++i) {
-        const double* xd = data(X[i]);
-        const double ci = c[i];
-        for (Index j = 0; j < n; ++j) zd[j] += ci * xd[j];
-    }
+    scale(c[0], X[0], z);
+    for (int i = 1; i < nvec; ++i) axpy(c[i], X[i], z);
     return 0;
 }
 

@@ -9,9 +9,11 @@
 //
 // Each operation computes, per element, the same IEEE expression in the same order as
 // NVECTOR_SERIAL's, including its special cases (e.g. a x + b y with a == b is c (x + y), not
-// a x + a y) and its sequential reductions, so results are bit-identical: the project builds
-// without -ffast-math and without FMA contraction (no -march), checked by comparing states.csv
-// of every model and solver before and after (tests/models: SerialVectorOps.*).
+// a x + a y) and its sequential reductions; the fused N_VLinearCombination and N_VScaleAddMulti
+// compute what SUNDIALS' generic fallbacks (a scale and axpys, fused operations off, as Debian's
+// vectors had them) computed. So results are bit-identical: this file is compiled with
+// -ffp-contract=off and the project without -ffast-math, checked by comparing states.csv of
+// every model and solver before and after (tests/models: SerialVectorOps.*).
 //
 // Units: none (the vectors are a solver's state, weights and stage derivatives).
 #pragma once

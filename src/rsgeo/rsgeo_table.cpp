@@ -1,6 +1,7 @@
 #include "bogie/rsgeo/rsgeo_table.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>

@@ -3,8 +3,8 @@
 //
 // dense_solver_ops.h promises SUNDIALS' algorithms step by step (pivot choice, elimination order,
 // sweeps), so that no BDF or SDIRK result changes when they are swapped in. Tolerance: none
-// (memcmp). The matrices are random, with a zero column entry (the a(k,j) == 0 shortcut), rows
-// that need pivoting, and a singular one (the zero-pivot flag).
+// (memcmp). The matrices are random, with rows that need pivoting, a column that meets the
+// a(k,j) == 0 shortcut, and a singular one (the zero-pivot flag).
 
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
@@ -45,14 +45,17 @@ class DenseSolverOps : public ::testing::Test {
         SUNContext_Free(&ctx);
     }
 
-    // the same random contents in both copies; row 0 small so that the first step pivots
+    // the same random contents in both copies; row 0 small so that the first step pivots;
+    // column 5 zero but on its diagonal and row 5 small elsewhere, so that the elimination steps
+    // before 5 meet a(k,5) == 0 (+-0: the shortcut that skips the column; without it the signed
+    // zeros below differ, which memcmp sees)
     void fill() {
         std::uniform_real_distribution<double> u(-2.0, 2.0);
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
                 double v = u(rng);
-                if (i == 0) v *= 1e-3;
-                if (i == 2 && j == 5) v = 0.0;
+                if (i == 0 || i == 5) v *= 1e-3;
+                if (j == 5) v = i == 5 ? 3.0 : 0.0;
                 SM_ELEMENT_D(A[0], i, j) = SM_ELEMENT_D(A[1], i, j) = v;
                 SM_ELEMENT_D(B[0], i, j) = SM_ELEMENT_D(B[1], i, j) = u(rng);
             }
@@ -73,6 +76,13 @@ class DenseSolverOps : public ::testing::Test {
     SUNLinearSolver LS[2]{};
     std::mt19937_64 rng{1222};
 };
+
+TEST_F(DenseSolverOps, TheOptimisedOperationsAreInUse) {
+    EXPECT_NE(A[1]->ops->copy, A[0]->ops->copy);
+    EXPECT_NE(A[1]->ops->scaleaddi, A[0]->ops->scaleaddi);
+    EXPECT_NE(LS[1]->ops->setup, LS[0]->ops->setup);
+    EXPECT_NE(LS[1]->ops->solve, LS[0]->ops->solve);
+}
 
 TEST_F(DenseSolverOps, LuFactorsPivotsAndSolutionsAreBitIdentical) {
     for (int trial = 0; trial < 20; ++trial) {
@@ -96,9 +106,10 @@ TEST_F(DenseSolverOps, MatrixOperationsAreBitIdentical) {
     EXPECT_TRUE(sameMatrices()) << "c A + B";
     for (int k = 0; k < 2; ++k) ASSERT_EQ(SUNMatMatvec(A[k], b[k], x[k]), 0);
     EXPECT_TRUE(sameVectors(x)) << "A x";
-    for (int k = 0; k < 2; ++k) ASSERT_EQ(SUNMatCopy(B[k], A[k]), 0);  // B's own (Debian) copy
+    fill();
     for (int k = 0; k < 2; ++k) ASSERT_EQ(SUNMatCopy(A[k], B[k]), 0);  // A's copy: ours in [1]
-    EXPECT_TRUE(sameMatrices()) << "copy";
+    EXPECT_EQ(std::memcmp(SM_DATA_D(B[1]), SM_DATA_D(A[1]), n * n * sizeof(double)), 0) << "copy";
+    EXPECT_EQ(std::memcmp(SM_DATA_D(B[0]), SM_DATA_D(B[1]), n * n * sizeof(double)), 0) << "copy";
     for (int k = 0; k < 2; ++k) ASSERT_EQ(SUNMatZero(A[k]), 0);
     EXPECT_TRUE(sameMatrices()) << "zero";
 }

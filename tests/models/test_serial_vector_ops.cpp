@@ -129,6 +129,7 @@ TEST_F(SerialVectorOps, RungeKuttaStageSumsAreBitIdenticalToTheUnfusedSums) {
                     X1.push_back(b);
                     c.push_back(i == 0 && unitFirst ? 1.0 : coefficients[(i * 5 + 3) % 7] * 0.9);
                 }
+                if (nvec == 2 && !unitFirst) c[1] = alias ? -c[0] : c[0];  // c0 = +-c1
                 auto [z0, z1] = pair();
                 N_Vector zd = alias ? X0[0] : z0;
                 N_Vector zo = alias ? X1[0] : z1;
