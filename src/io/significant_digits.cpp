@@ -52,6 +52,19 @@ bool fastDigits(double ax, int digits, std::uint64_t& N, int& e10) {
     return false;
 }
 
+// "00" .. "99"
+constexpr char kPairs[] =
+    "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546"
+    "4748495051525354555657585960616263646566676869707172737475767778798081828384858687888990919293"
+    "949596979899";
+
+// the six decimal digits of v < 10^6, leading zeros included
+inline void writePairs(char* out, std::uint32_t v) {
+    std::memcpy(out, kPairs + 2 * (v / 10000), 2);
+    std::memcpy(out + 2, kPairs + 2 * (v / 100 % 100), 2);
+    std::memcpy(out + 4, kPairs + 2 * (v % 100), 2);
+}
+
 }  // namespace
 
 char* writeSignificantDigits(char* first, char* last, double x, int digits) {
@@ -62,14 +75,14 @@ char* writeSignificantDigits(char* first, char* last, double x, int digits) {
         !fastDigits(ax, digits, N, e10)) {
         return std::to_chars(first, last, x, std::chars_format::general, digits).ptr;
     }
-    char d[kFastMaxDigits];
-    for (int i = digits; i > 1; i -= 2) {  // two digits a division
-        const auto q = static_cast<unsigned>(N % 100);
-        N /= 100;
-        d[i - 1] = static_cast<char>('0' + q % 10);
-        d[i - 2] = static_cast<char>('0' + q / 10);
-    }
-    if (digits % 2) d[0] = static_cast<char>('0' + N);
+    // the 12 digits of N (leading zeros where digits < 12), two at a time from a table, the six
+    // low and the six high in 32-bit arithmetic with independent divisions
+    char all[12];
+    const auto high = static_cast<std::uint32_t>(N / 1000000);
+    const auto low = static_cast<std::uint32_t>(N % 1000000);
+    writePairs(all, high);
+    writePairs(all + 6, low);
+    const char* d = all + 12 - digits;
     int n = digits;  // significant digits kept: %g drops trailing zeros
     while (n > 1 && d[n - 1] == '0') --n;
     char* p = first;
