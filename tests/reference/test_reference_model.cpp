@@ -33,21 +33,6 @@ OperatingProgram straight(double v) {
     return p;
 }
 
-// Integrates with CVODE BDF (or the solver named; "": the default) at the given tolerances,
-// returning the trajectory.
-TrajectoryRecorder run(BogieModel& m, const StateVector& y0, double tEnd, double rtol = 1e-8,
-                       double atol = 1e-10, const std::string& solver = "bdf") {
-    SolverSettings s;
-    s.name = solver;
-    s.rtol = rtol;
-    s.atol = atol;
-    auto integ = makeSundialsIntegrator(m, s);
-    TrajectoryRecorder rec;
-    const SimulationResult r = runSimulation(m, *integ, 0.0, y0, tEnd, 1e-3, &rec);
-    EXPECT_FALSE(r.derailed) << r.derailmentMessage;
-    return rec;
-}
-
 struct Solver {
     std::string name;  ///< "": the default
     double rtol, atol;
@@ -59,6 +44,17 @@ SolverSettings settingsOf(const Solver& solver) {
     s.rtol = solver.rtol;
     s.atol = solver.atol;
     return s;
+}
+
+// Integrates with CVODE BDF (or the solver named; "": the default) at the given tolerances,
+// returning the trajectory.
+TrajectoryRecorder run(BogieModel& m, const StateVector& y0, double tEnd, double rtol = 1e-8,
+                       double atol = 1e-10, const std::string& solver = "bdf") {
+    auto integ = makeSundialsIntegrator(m, settingsOf({solver, rtol, atol}));
+    TrajectoryRecorder rec;
+    const SimulationResult r = runSimulation(m, *integ, 0.0, y0, tEnd, 1e-3, &rec);
+    EXPECT_FALSE(r.derailed) << r.derailmentMessage;
+    return rec;
 }
 
 // The largest difference of q1 between two solvers over 2 s on the 130 m/s limit cycle (report
@@ -392,10 +388,7 @@ TEST(ReferenceModelDynamics, RateScaleCutsStepsKeepingTheAmplitude) {
     StateVector y0 = reportState();
     y0[st::q1] = 1e-3;
     auto runWith = [&](double k, long& steps) {
-        SolverSettings s;
-        s.name = "bdf";
-        s.rtol = 1e-8;
-        s.atol = 1e-9;
+        SolverSettings s = settingsOf({"bdf", 1e-8, 1e-9});
         s.rateScale_per_s = k;
         auto integ = makeSundialsIntegrator(m, s);
         TrajectoryRecorder rec;
