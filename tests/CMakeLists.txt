@@ -59,6 +59,12 @@ endfunction()
 bogie_add_multibody_test(test_multibody_model_file multibody/test_model_file.cpp)
 bogie_add_multibody_test(test_multibody_suspension multibody/test_suspension.cpp)
 bogie_add_multibody_test(test_multibody_contact multibody/test_contact.cpp)
+# the output contact quantities against the force element's (internal header of src/)
+target_include_directories(test_multibody_contact PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Simbody's headers and ABI flag only: linking SimTK here would put it before the SUNDIALS archives
+target_include_directories(test_multibody_contact SYSTEM PRIVATE
+  $<TARGET_PROPERTY:SimTKsimbody,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(test_multibody_contact PRIVATE -UNDEBUG)
 bogie_add_multibody_test(test_multibody_cli multibody/test_cli_simbody.cpp)
 bogie_add_multibody_test(test_compare multibody/test_compare.cpp)
 bogie_add_multibody_test(test_full_car multibody/test_full_car.cpp)

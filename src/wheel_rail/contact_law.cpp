@@ -9,15 +9,16 @@ NormalContact updateNormalContact(const RsgeoRow& t, double dq_m) {
     c.dq_m = dq_m;
     const double s = 1.0 + dq_m / t.q0_m;
     if (!(s > 0.0)) return c;  // lifted: N = 0, ellipse vanishes (listing: isnan(N) -> N = 0)
-    c.N_N = t.N_N * s * std::sqrt(s);
-    const double scale = std::cbrt(c.N_N / t.N_N);
+    // N/N0 = s^(3/2), so the semi-axes' (N/N0)^(1/3) is sqrt(s): one square root serves both
+    const double scale = std::sqrt(s);
+    c.N_N = t.N_N * s * scale;
     c.a_m = t.a_m * scale;
     c.b_m = t.b_m * scale;
     return c;
 }
 
-CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s, double C11, double C22,
-                         double C23, const NormalContact& n, double G, double mu) {
+CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s, double C11, double C22, double C23,
+                         const NormalContact& n, double G, double mu) {
     CreepForce f;
     if (n.N_N <= 0.0) {
         f.saturation = 0.0;
@@ -26,7 +27,8 @@ CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s, double C11, doub
     const double ab = n.a_m * n.b_m;
     const double Fx = -ab * G * C11 * xi_x;
     const double Fy = -ab * G * (C22 * xi_y + std::sqrt(ab) * C23 * xi_s);
-    const double Flin = std::hypot(Fx, Fy);
+    // |F~| without std::hypot's overflow guard: |F~| is bounded by forces of order 1e6 N
+    const double Flin = std::sqrt(Fx * Fx + Fy * Fy);
     if (Flin == 0.0) return f;  // no creepage, no force (saturation 1)
     const double limit = mu * n.N_N;
     const double u = Flin / limit;

@@ -15,6 +15,7 @@
 #include "bogie/jobs/compare.h"
 #include "bogie/scenario/scenario.h"
 #include "mb_support.h"
+#include "models/multibody/multibody_impl.h"
 #include "support/reductions.h"
 #include "support/temp_dir.h"
 
@@ -205,6 +206,42 @@ TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccurac
         looseSteps, worst / amplitude, amplitude * 1e3, tightSteps);
     EXPECT_GT(amplitude, 4e-3);  // on the cycle
     EXPECT_LT(worst / amplitude, 1e-3);
+}
+
+// The contact quantities written at an output (contact.csv, safety.csv) come from a Velocity
+// realization and the contact element's own evaluation without its forces: they must be, bit for
+// bit, those of the force evaluation of a right-hand side at the same state (each quantity,
+// including the contact damping's vertical share). On the hunting cycle at 130 m/s with contact
+// damping, so that every term is non-zero; a different state evaluated in between, so that a
+// stale copy of the last evaluation would fail.
+TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
+    BogieParameters p = reportParameters();
+    p.c_contact_N_s_per_m = 3e4;
+    MultibodyModel mb(kCooperrider, p, reportTable());
+    mb.setProgram(program(130));
+    const StateVector y =
+        readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv", mb.layout());
+    StateVector ydot(y.size()), y2 = y;
+    y2[st::q1] += 1e-3;
+    y2[st::q9_dot] += 1e-2;
+    mb.rhs(0.1, y, ydot);
+    const ContactOutput viaForces = multibodyImpl(mb).shared.lastContacts;
+    mb.rhs(0.1, y2, ydot);
+    const ContactOutput viaOutput = mb.contacts(0.1, y);
+    ASSERT_EQ(viaOutput.size(), 4u);
+    ASSERT_EQ(viaForces.size(), 4u);
+    for (std::size_t w = 0; w < 4; ++w) {
+        const WheelContactOutput &a = viaForces[w], &b = viaOutput[w];
+        EXPECT_GT(std::abs(a.Nz_N - a.N_N * std::cos(a.delta_rad)), 0) << "no damping share";
+        const double fa[] = {a.Fx_N, a.Fy_N, a.Fz_N,       a.Ny_N,       a.Nz_N,      a.N_N,
+                             a.xi_x, a.xi_y, a.xi_s_per_m, a.saturation, a.delta_rad, a.dq_m,
+                             a.a_m,  a.b_m,  a.r_m,        a.aw_m};
+        const double fb[] = {b.Fx_N, b.Fy_N, b.Fz_N,       b.Ny_N,       b.Nz_N,      b.N_N,
+                             b.xi_x, b.xi_y, b.xi_s_per_m, b.saturation, b.delta_rad, b.dq_m,
+                             b.a_m,  b.b_m,  b.r_m,        b.aw_m};
+        for (std::size_t k = 0; k < std::size(fa); ++k)
+            EXPECT_EQ(fa[k], fb[k]) << "wheel " << w << " quantity " << k;
+    }
 }
 
 // The default solver, erk3 (ARKODE's explicit Bogacki-Shampine 3(2) with Simbody as its

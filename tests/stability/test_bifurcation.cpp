@@ -221,15 +221,16 @@ TEST(Bifurcation, StraightTrackShortVariant) {
     }
 }
 
-// The start of the continuation is the attractor a simulation settles on. At 130 m/s the
-// scenario's 10 s end near an unstable cycle (q1 5.03 mm, its orbit's largest multiplier 1.16,
-// measured), which a longer run leaves for the attractor (5.16 mm from 19 s on): the job finds
-// the first orbit unstable, settles 10 s more and starts from the stable one. Checked against a
-// 40 s simulation's amplitude: within 0.5 % (the attractor's amplitude holds to 0.1 % from 20 s
-// on; the unstable cycle's is 3 % smaller).
+// The start of the continuation is the attractor a simulation settles on. At 130 m/s the first
+// seconds pass near an unstable cycle (q1 5.03 mm, its orbit's largest multiplier 1.16,
+// measured), which a longer run leaves for the attractor (5.16 mm from 19 s on). Settled for 9 s
+// (8 and 9 s measured alike; from the scenario's 10 s Newton reaches the stable orbit at once)
+// the job finds the first orbit unstable, settles 9 s more and starts from the stable one.
+// Checked against a 40 s simulation's amplitude: within 0.5 % (the attractor's amplitude holds
+// to 0.1 % from 20 s on; the unstable cycle's is 3 % smaller).
 TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
     bogie::test::TempDir dir;
-    const Diagram d = continueBetween(dir.path(), {}, 130, 127);
+    const Diagram d = continueBetween(dir.path(), {"end_time_s=9"}, 130, 127);
     EXPECT_EQ(d.report.json.value("start_settle_retries", -1), 1);
     const bogie::test::CsvTable branches(dir.path() + "/branches.csv");  // throws: no file/column
     ASSERT_GT(branches.size(), 1u);
@@ -250,11 +251,13 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
 }
 
 // The README's fold of the report's model on straight track (`bogie bifurcation straight.yaml
-// --stop-at-fold`): 53.63 m/s (4.698 Hz), 40 orbits from 130 m/s. This model's fold depends on the
+// --stop-at-fold`): 53.53 m/s (4.705 Hz), 32 orbits from 130 m/s. This model's fold depends on the
 // branch's path (the attractor's jump at 93.3 m/s is re-settled by simulation, README), and so on
 // the solver of the job's time-domain runs, the scenario's (seen failing with erk3 at rtol 1e-6,
-// atol 1e-7 in straight.yaml: 53.56 m/s, 39 orbits). Tolerance 0.01 m/s: the fold is printed to
-// 0.01 m/s. About 45 s on 2 threads.
+// atol 1e-7 in straight.yaml: 53.56 m/s, 39 orbits), and even on the last bits of the contact
+// force (53.63 m/s, 40 orbits, before the Hertz semi-axis scale became sqrt(1 + dq/q0) instead
+// of the cube root of N/N0). Tolerance 0.01 m/s: the fold is printed to 0.01 m/s. About 30 s on
+// 2 threads.
 TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     bogie::test::TempDir dir;
     const Scenario s = loadScenario(kStraight);
@@ -264,8 +267,8 @@ TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     o.plots = false;
     const BifurcationReport r = bifurcationDiagram(m, s, dir.path(), o);
     ASSERT_TRUE(r.foldFound) << r.stopReason;
-    EXPECT_NEAR(r.fold_mps, 53.63, 0.01);
-    EXPECT_NEAR(r.foldFrequency_Hz, 4.698, 0.001);
+    EXPECT_NEAR(r.fold_mps, 53.53, 0.01);
+    EXPECT_NEAR(r.foldFrequency_Hz, 4.705, 0.001);
     EXPECT_THAT(r.json.value("integrator", std::string()), ::testing::HasSubstr("Dormand-Prince"));
 }
 

@@ -32,6 +32,15 @@ struct RelativeHeading {
 };
 RelativeHeading relativeHeading(const OperatingProgram& p, double t, double x_m);
 
+/// The wheel/rail contact element's quantities without its forces: for a state realized through
+/// Velocity, writes Shared::lastContacts exactly as the element's force evaluation would (the
+/// outputs need no Dynamics realization).
+class ContactQuantities {
+  public:
+    virtual ~ContactQuantities() = default;
+    virtual void evaluateQuantities(const SimTK::State& s) const = 0;
+};
+
 /// Data the force and motion elements read at evaluation time (stable address inside Impl).
 struct Shared {
     OperatingProgram program;
@@ -42,6 +51,8 @@ struct Shared {
     MultibodyModel::Options options;
     double g = 0;
     mutable ContactOutput lastContacts;  ///< contact quantities of the last evaluation, per wheel
+    /// The contact element (owned by the force subsystem; null without contacts).
+    const ContactQuantities* contactQuantities = nullptr;
     /// Force evaluations (realizations through Dynamics: one per right-hand-side evaluation;
     /// Simbody caches, so a realization of an already realized state does not count).
     mutable long forceEvaluations = 0;

@@ -481,7 +481,7 @@ class SuspensionForce : public Force::Custom::Implementation {
 // Wheel/rail contact: table lookup from the wheelset pose in its local track frame, additional
 // penetration, Hertz normal force, creepages from the slip velocity, SHE, forces at the contact
 // points. The last evaluation's contact quantities are kept for output.
-class WheelRailForce : public Force::Custom::Implementation {
+class WheelRailForce : public Force::Custom::Implementation, public ContactQuantities {
   public:
     WheelRailForce(Shared* sh, std::vector<ContactEl> contacts)
         : m_sh(sh), m_contacts(std::move(contacts)) {
@@ -494,6 +494,15 @@ class WheelRailForce : public Force::Custom::Implementation {
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                    Vector&) const override {
+        evaluate(s, &bodyForces);
+    }
+    void evaluateQuantities(const State& s) const override { evaluate(s, nullptr); }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+  private:
+    // The contact quantities of s (realized through Velocity) into lastContacts and, given
+    // bodyForces, the forces applied to the wheelsets.
+    void evaluate(const State& s, Vector_<SpatialVec>* bodyForces) const {
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
         const RsgeoTable& table = *m_sh->table;
         const double limit = table.wheelsetLimit_m();
@@ -550,7 +559,7 @@ class WheelRailForce : public Force::Custom::Implementation {
                 const double Fdamp =
                     m_sh->options.contactForces ? -m_sh->cContact_N_s_per_m * v[2] : 0.0;
                 const Vec3 F_T = Fc + N * n + Vec3(0, 0, Fdamp);
-                m_kin.applyForce(c.slotWheelset, stW, X_GT.R() * F_T, bodyForces);
+                if (bodyForces) m_kin.applyForce(c.slotWheelset, stW, X_GT.R() * F_T, *bodyForces);
                 WheelContactOutput& o =
                     m_sh->lastContacts[static_cast<std::size_t>(2 * c.index + side)];
                 o.Fx_N = Fc[0];
@@ -572,9 +581,7 @@ class WheelRailForce : public Force::Custom::Implementation {
             }
         }
     }
-    Real calcPotentialEnergy(const State&) const override { return 0; }
 
-  private:
     Shared* m_sh;
     std::vector<ContactEl> m_contacts;
     BodyKinematics m_kin;
@@ -600,6 +607,7 @@ void Impl::build(const mbfile::ModelFile& f) {
     contacts.clear();
     coords.clear();
     maxwell.clear();
+    shared.contactQuantities = nullptr;
     forces.reset();
     matter.reset();
     system.reset();
@@ -823,7 +831,9 @@ void Impl::build(const mbfile::ModelFile& f) {
         if (!shared.table)
             throw InputError(f.path, f.contacts.front().line,
                              "wheel_rail_contact elements need a contact table");
-        Force::Custom(*forces, new WheelRailForce(&shared, contacts));
+        auto* element = new WheelRailForce(&shared, contacts);
+        Force::Custom(*forces, element);  // the subsystem owns the element
+        shared.contactQuantities = element;
     }
     shared.lastContacts.assign(2 * contacts.size(), WheelContactOutput{});
 
@@ -1064,7 +1074,10 @@ void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
 void MultibodyModel::evaluateContacts(double t, const StateVector& y, ContactOutput& out) {
     checkWheelsetsInTable(t, y, m->layout, derailmentLimit_m(), &m->shared.program);
     m->setState(t, y, true);
-    m->system->realize(m->state, SimTK::Stage::Dynamics);
+    // The contact element's quantities need positions and velocities only (no Dynamics
+    // realization: that would evaluate every force element and the mass matrix factors).
+    m->system->realize(m->state, SimTK::Stage::Velocity);
+    if (m->shared.contactQuantities) m->shared.contactQuantities->evaluateQuantities(m->state);
     out = m->shared.lastContacts;
 }
 
