@@ -304,7 +304,7 @@ TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
 // The shipped scenarios' solver (straight.yaml: erk, ARKODE's Dormand-Prince 5(4), at rtol 1e-8,
 // atol 1e-9, rates x 100 1/s) on the README's main job (130 m/s, 10 s from q1 = 1 mm), against
 // the same method at rtol 1e-10, atol 1e-12: q1's amplitude over the last second within 0.2 % and
-// its frequency within 0.1 %, the aims of issue 14 (measured 5.0330 against 5.0329 mm; 5.669 Hz
+// its frequency within 0.1 %, the aims of issue 14 (measured 5.0321 against 5.0330 mm; 5.669 Hz
 // both). The growth from 1 mm to the cycle amplifies integration error, so a setting that costs
 // accuracy shows here (seen failing with erk3 at rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %;
 // 1e-4, 1e-5: 1.05 %).
@@ -338,11 +338,11 @@ TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJ
 // as the rtol 1e-10 run does: at -0.05 m/s per s from the hunting attractor at 56 m/s the
 // collapse is where the chattering attractor ends (README *Bifurcation diagram*: the undamped
 // 246-266 Hz contact modes are excited on the cycle and keep it alive below the orbit's fold).
-// Within 0.1 m/s, the aim for a nonlinear critical speed (measured 54.09 against 54.06 m/s).
+// Within 0.1 m/s, the aim for a nonlinear critical speed (measured 54.08 against 54.06 m/s).
 // The reason erk3 is not the reference model's default: Bogacki-Shampine's step sits at its
 // stability limit on those modes and damps them numerically, and its ramp collapses where the
-// damped model's does (53.43 m/s at every erk3 tolerance from 1e-6 / 1e-7 to 1e-7 / 1e-8; seen
-// failing with straight.yaml's solver set to erk3).
+// damped model's does (53.42-53.43 m/s at every erk3 tolerance from 1e-6 / 1e-7 to 1e-7 / 1e-8;
+// seen failing with straight.yaml's solver set to erk3).
 TEST(ReferenceModelDynamics, ShippedScenarioSolverFollowsTheUndampedSlowRampAsTheTightRun) {
     const Scenario sc =
         loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml",
@@ -379,7 +379,8 @@ TEST(ReferenceModelDynamics, ShippedScenarioSolverFollowsTheUndampedSlowRampAsTh
 // modes. The README's main job (130 m/s, 10 s from q1 = 1 mm, rtol 1e-8, atol 1e-9), at 100 and
 // with one atol for all states: fewer than half the steps are asserted (measured 75 k against
 // 257 k), and q1's amplitude over the last second within 0.1 % of the one-atol run (the README's
-// accuracy aim is 0.2 % against rtol 1e-10; measured 5.0329 against 5.0329 mm). The growth from
+// accuracy aim is 0.2 % against rtol 1e-10; measured 5.0329 against 5.0329 mm before this version's
+// contact-law change, which moved the rate-scaled run to 5.0332 mm, 74.9 k steps). The growth from
 // 1 mm to the cycle amplifies integration error, so a scale that costs accuracy shows here; without
 // the scale the steps stay as they are (seen failing: 257 k against 257 k).
 TEST(ReferenceModelDynamics, RateScaleCutsStepsKeepingTheAmplitude) {

@@ -155,11 +155,12 @@ TEST(Bifurcation, CurveHysteresisCase) {
     EXPECT_GT(amplitude(r.fold_mps + 0.35), 2e-4);  // the cycle (0.2-0.3 mm) holds or grows
     EXPECT_LT(amplitude(r.fold_mps - 0.3), 1e-5);   // decays to the equilibrium
     // The unstable cycle of the subcritical Hopf point, continued from it down in speed, meets
-    // the stable branch at the fold: measured, 7 orbits from 50.10 m/s (0.05 mm, started at a
-    // fifth of the fold's amplitude), unstable down to 48.89 m/s (|mu| 1.008-1.031, on the
-    // unstable cycles the stable branch comes back along past its fold), then a step onto a
-    // stable cycle at 48.67 m/s: lowest speed 48.66 m/s, 0.06 from the stable branch's fold (the
-    // previous version, whose start cycle was simulated with BDF: 12 orbits to 48.76, 0.04).
+    // the stable branch at the fold: measured, 15 orbits from 50.10 m/s (0.05 mm, started at a
+    // fifth of the fold's amplitude), unstable down to 48.81 m/s (|mu| 1.013-1.042, on the
+    // unstable cycles the stable branch comes back along past its fold), stable for 3 orbits
+    // from 48.84 m/s, unstable again from 48.87 up to 49.01 m/s: lowest speed 48.81 m/s, 0.09
+    // from the stable branch's fold at 48.72 (before this version's contact-law change: 7 orbits,
+    // lowest 48.66 m/s, 0.06; the version before, with a BDF start cycle: 12 orbits to 48.76).
     // Tolerance 0.15 m/s: the points near this piecewise smooth fold scatter by 0.2 m/s.
     ASSERT_TRUE(r.json.contains("unstable_from_hopf"));
     const nlohmann::json& u = r.json["unstable_from_hopf"];
@@ -184,18 +185,19 @@ TEST(Bifurcation, CurveHysteresisCase) {
 // the attractor collapses just below it (the cycle outlives the fold by the time it takes to
 // decay). With contact damping the continuation follows the full model (only the frame pitch,
 // undamped and driving nothing, is slaved) and the two agree within the 0.3 m/s;
-// measured: fold 53.58 m/s, collapse 53.42 m/s. Without it (the report's model) they do not, and
+// measured: fold 53.61 m/s, collapse 53.42 m/s. Without it (the report's model) they do not, and
 // for a physical reason: the undamped contact modes are excited on the cycle and grow (measured:
 // their deviation from the periodic orbit grows 3-fold in 8 s at 55 m/s), so the simulated
 // attractor is a cycle with contact chatter, not the periodic orbit continued, and it lives down
-// to 54.07 m/s against the orbit's fold at 53.57 m/s (README, *Bifurcation diagram*).
+// to 54.08 m/s against the orbit's fold at 53.58 m/s (README, *Bifurcation diagram*).
 //
 // One test for the continuation's checks (ctest runs each test in its own process: the
 // continuation, about 2 minutes, is computed once): the fold against the slow ramp, the fold's
 // state on both sides of it, the equilibrium branch. With contact damping: the report's model
 // (no contact damping) is the README's example from 130 m/s and the curve case above; its fold
-// from 55 m/s (53.55-53.57 m/s) and its fold state (hunting 1 m/s above, dying 1 m/s below) were
-// measured with this test before it moved to the damped model (one continuation less in CI).
+// from 55 m/s (53.58 m/s; 53.55-53.57 before this version's contact-law change) and its fold state
+// (hunting 1 m/s above, dying 1 m/s below) were measured with this test before it moved to the
+// damped model (one continuation less in CI).
 TEST(Bifurcation, StraightTrackShortVariant) {
     bogie::test::TempDir dir;
     const Diagram d = continueFrom55(dir.path(), {kContactDamping});
