@@ -27,7 +27,8 @@ CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s, double C11, doub
     const double ab = n.a_m * n.b_m;
     const double Fx = -ab * G * C11 * xi_x;
     const double Fy = -ab * G * (C22 * xi_y + std::sqrt(ab) * C23 * xi_s);
-    // |F~| without std::hypot's overflow guard: |F~| is bounded by forces of order 1e6 N
+    // |F~| (unsaturated) without std::hypot's overflow guard: the squares overflow only above
+    // 1e154 N, far beyond any creep force
     const double Flin = std::sqrt(Fx * Fx + Fy * Fy);
     if (Flin == 0.0) return f;  // no creepage, no force (saturation 1)
     const double limit = mu * n.N_N;

@@ -216,7 +216,7 @@ TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccurac
 // stale copy of the last evaluation would fail.
 TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     BogieParameters p = reportParameters();
-    p.c_contact_N_s_per_m = 3e4;
+    p.set("c_contact_N_s_per_m", 3e4);
     MultibodyModel mb(kCooperrider, p, reportTable());
     mb.setProgram(program(130));
     const StateVector y =
@@ -224,6 +224,9 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     StateVector ydot(y.size()), y2 = y;
     y2[st::q1] += 1e-3;
     y2[st::q9_dot] += 1e-2;
+    MultibodyModel undamped(kCooperrider, reportParameters(), reportTable());
+    undamped.setProgram(program(130));
+    const ContactOutput noDamping = undamped.contacts(0.1, y);
     mb.rhs(0.1, y, ydot);
     const ContactOutput viaForces = multibodyImpl(mb).shared.lastContacts;
     mb.rhs(0.1, y2, ydot);
@@ -232,7 +235,7 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     ASSERT_EQ(viaForces.size(), 4u);
     for (std::size_t w = 0; w < 4; ++w) {
         const WheelContactOutput &a = viaForces[w], &b = viaOutput[w];
-        EXPECT_GT(std::abs(a.Nz_N - a.N_N * std::cos(a.delta_rad)), 0) << "no damping share";
+        EXPECT_NE(a.Nz_N, noDamping[w].Nz_N) << "no damping share";
         const double fa[] = {a.Fx_N, a.Fy_N, a.Fz_N,       a.Ny_N,       a.Nz_N,      a.N_N,
                              a.xi_x, a.xi_y, a.xi_s_per_m, a.saturation, a.delta_rad, a.dq_m,
                              a.a_m,  a.b_m,  a.r_m,        a.aw_m};

@@ -4,7 +4,8 @@
 ///
 /// Normal force (Hertz, penetration form): N = N0 (1 + dq/q0)^(3/2), where N0 and q0 are the tabled
 /// static normal force and penetration and dq the additional penetration [m]; the semi-axes scale as
-/// (N/N0)^(1/3) = (1 + dq/q0)^(1/2), computed in that form. A negative 1 + dq/q0 (wheel lifted) gives N = 0, as the listing's `isnan(N)` rule.
+/// (N/N0)^(1/3) = (1 + dq/q0)^(1/2), computed in that form. A negative 1 + dq/q0 (wheel lifted)
+/// gives N = 0, as the listing's `isnan(N)` rule.
 ///
 /// Creep force (Kalker linear theory + Shen-Hedrick-Elkins saturation), in the contact frame C:
 ///   Fx~ = -a b G C11 xi_x,   Fy~ = -a b G (C22 xi_y + sqrt(a b) C23 xi_s)

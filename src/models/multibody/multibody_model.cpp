@@ -480,7 +480,8 @@ class SuspensionForce : public Force::Custom::Implementation {
 
 // Wheel/rail contact: table lookup from the wheelset pose in its local track frame, additional
 // penetration, Hertz normal force, creepages from the slip velocity, SHE, forces at the contact
-// points. The last evaluation's contact quantities are kept for output.
+// points. The last evaluation's contact quantities are kept in Shared::lastContacts; the outputs
+// re-evaluate them without the forces (evaluateQuantities).
 class WheelRailForce : public Force::Custom::Implementation, public ContactQuantities {
   public:
     WheelRailForce(Shared* sh, std::vector<ContactEl> contacts)
