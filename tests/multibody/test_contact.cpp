@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -233,16 +234,16 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     const ContactOutput viaOutput = mb.contacts(0.1, y);
     ASSERT_EQ(viaOutput.size(), 4u);
     ASSERT_EQ(viaForces.size(), 4u);
+    // every quantity of a wheel's output, in one order
+    auto quantities = [](const WheelContactOutput& o) {
+        return std::array<double, 16>{
+            o.Fx_N,       o.Fy_N,       o.Fz_N,      o.Ny_N, o.Nz_N, o.N_N, o.xi_x, o.xi_y,
+            o.xi_s_per_m, o.saturation, o.delta_rad, o.dq_m, o.a_m,  o.b_m, o.r_m,  o.aw_m};
+    };
     for (std::size_t w = 0; w < 4; ++w) {
-        const WheelContactOutput &a = viaForces[w], &b = viaOutput[w];
-        EXPECT_NE(a.Nz_N, noDamping[w].Nz_N) << "no damping share";
-        const double fa[] = {a.Fx_N, a.Fy_N, a.Fz_N,       a.Ny_N,       a.Nz_N,      a.N_N,
-                             a.xi_x, a.xi_y, a.xi_s_per_m, a.saturation, a.delta_rad, a.dq_m,
-                             a.a_m,  a.b_m,  a.r_m,        a.aw_m};
-        const double fb[] = {b.Fx_N, b.Fy_N, b.Fz_N,       b.Ny_N,       b.Nz_N,      b.N_N,
-                             b.xi_x, b.xi_y, b.xi_s_per_m, b.saturation, b.delta_rad, b.dq_m,
-                             b.a_m,  b.b_m,  b.r_m,        b.aw_m};
-        for (std::size_t k = 0; k < std::size(fa); ++k)
+        EXPECT_NE(viaForces[w].Nz_N, noDamping[w].Nz_N) << "no damping share";
+        const auto fa = quantities(viaForces[w]), fb = quantities(viaOutput[w]);
+        for (std::size_t k = 0; k < fa.size(); ++k)
             EXPECT_EQ(fa[k], fb[k]) << "wheel " << w << " quantity " << k;
     }
 }
