@@ -17,7 +17,7 @@ bogie_add_test(test_reference reference/test_reference_model.cpp)
 bogie_add_test(test_stability stability/test_stability.cpp)
 # bogie's SUNDIALS vector, matrix and LU operations against Debian's (internal headers of src/)
 bogie_add_test(test_solver_vectors models/test_serial_vector_ops.cpp
-  models/test_dense_solver_ops.cpp)
+  models/test_dense_solver_ops.cpp models/test_explicit_solvers.cpp)
 target_include_directories(test_solver_vectors PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_solver_vectors PRIVATE SUNDIALS::nvecserial_static
   SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static)

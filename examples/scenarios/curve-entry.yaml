@@ -16,4 +16,4 @@ track:
 speed_mps: 30
 output_step_s: 0.001
 solver: {name: erk, rtol: 1.0e-8}
-simbody_solver: {name: erk3, rtol: 1.0e-5, atol: 1.0e-6}   # used by --model simbody
+simbody_solver: {name: erk4, rtol: 1.0e-5, atol: 1.0e-6}   # used by --model simbody

@@ -10,5 +10,5 @@ end_time_s: 10
 output_step_s: 0.001
 ramps: {speed_mps: {rate: -0.5}}
 solver: {name: erk, rtol: 1.0e-8, atol: 1.0e-9}
-simbody_solver: {name: erk3, rtol: 1.0e-5, atol: 1.0e-6}   # used by --model simbody
+simbody_solver: {name: erk4, rtol: 1.0e-5, atol: 1.0e-6}   # used by --model simbody
 analysis: {speeds_mps: "20:1:200", settle_s: 10, window_s: 1.0, threshold_m: 1.0e-4, min_speed_mps: 15}

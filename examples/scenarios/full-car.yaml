@@ -13,5 +13,5 @@ speed_mps: 130
 end_time_s: 10
 output_step_s: 0.001
 initial: {ws1_y: 0.001}
-simbody_solver: {name: erk3, rtol: 1.0e-5, atol: 1.0e-6}
+simbody_solver: {name: erk4, rtol: 1.0e-5, atol: 1.0e-6}
 analysis: {speeds_mps: "90:1:130"}

@@ -233,7 +233,7 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
     // CVODE BDF (smoothFlowSolver); the start cycle is simulated with the scenario's solver.
     shootingScenario.solver = smoothFlowSolver(m.kind, shootingScenario.solver);
     // The multibody model's workers likewise integrate with Simbody's RK Merson where the
-    // scenario names a SUNDIALS solver (erk3, its default; smoothFlowSolver). Simbody's
+    // scenario names a SUNDIALS solver (erk4, its default; smoothFlowSolver). Simbody's
     // integrators control a relative accuracy only: at 1e-6 the start orbit's Newton stalls at
     // 130 m/s (scaled residual 3.5e-2, measured); the workers integrate at 1e-8 at most.
     if (shootingScenario.simbodySolver) {

@@ -91,8 +91,8 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s) {
     if (modelKind == "reference" && isExplicitSundialsSolver(s.name)) s.name = "bdf";
-    // the multibody model: any SUNDIALS name (erk3, its default, erk; an implicit name, which
-    // the multibody model replaces with erk3) -> Simbody's RK Merson
+    // the multibody model: any SUNDIALS name (erk4, its default, erk3, erk; an implicit name,
+    // which the multibody model replaces with erk4) -> Simbody's RK Merson
     if (modelKind == "simbody" && isSundialsSolver(s.name)) {
         s.name = "rk-merson";
         s.rtol = std::min(s.rtol, 1e-6);

@@ -26,6 +26,32 @@ namespace bogie {
 
 namespace {
 
+// The classic Runge-Kutta method of order 4 (c = 0, 1/2, 1/2, 1; b = 1/6, 1/3, 1/3, 1/6) with a
+// fifth stage at the step's end, f(t + h, y_n+1) (first same as last: the next step's first
+// stage), that carries an embedded method of order 3, b^ = (1/6, 1/3, 1/3, 0, 1/6): it meets the
+// four order-3 conditions (sum b^ = 1, sum b^ c = 1/2, sum b^ c^2 = 1/3, sum b^ A c = 1/6) and
+// not sum b^ A c^2 = 1/12, so the error estimate is h (f_4 - f_5) / 6, O(h^4). Four evaluations a
+// step. Its stability interval on the imaginary axis, |R(iy)| <= 1 for |y| <= 2 sqrt 2 = 2.83,
+// is 0.71 a evaluation against 0.58 for Bogacki-Shampine 3(2) (sqrt 3 for three), the reason to
+// use it where the step sits at the stability limit of lightly damped modes (the multibody
+// model's wheelset contact modes at 230-270 Hz: 28 k evaluations for 10 s at 130 m/s against
+// erk3's 38 k). Returns ERKStepSetTable's flag.
+int setClassicRk4Table(void* mem) {
+    sunrealtype c[5] = {0, 0.5, 0.5, 1, 1};
+    sunrealtype A[25] = {0,       0,       0,       0,       0,  //
+                         0.5,     0,       0,       0,       0,  //
+                         0,       0.5,     0,       0,       0,  //
+                         0,       0,       1,       0,       0,  //
+                         1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
+    sunrealtype b[5] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
+    sunrealtype d[5] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 0, 1.0 / 6};
+    ARKodeButcherTable B = ARKodeButcherTable_Create(5, 4, 3, c, A, b, d);
+    if (!B) return -1;
+    const int flag = ERKStepSetTable(mem, B);  // ERKStep keeps a copy
+    ARKodeButcherTable_Free(B);
+    return flag;
+}
+
 // A vehicle model's own state as the first-order system.
 class ModelOde : public OdeSystem {
   public:
@@ -141,7 +167,7 @@ std::string likelyCause(int flag, bool cvode, const SolverSettings& s) {
 
 class SundialsIntegrator : public TimeIntegrator {
   public:
-    enum class Kind { Sdirk, Esdirk, Bdf, Erk, Erk3 };
+    enum class Kind { Sdirk, Esdirk, Bdf, Erk, Erk3, Erk4 };
 
     SundialsIntegrator(std::unique_ptr<OdeSystem> owned, OdeSystem& model,
                        const SolverSettings& settings, Kind kind)
@@ -191,6 +217,9 @@ class SundialsIntegrator : public TimeIntegrator {
                 return "erk (SUNDIALS ARKODE ERKStep, Dormand-Prince 5(4), explicit)";
             case Kind::Erk3:
                 return "erk3 (SUNDIALS ARKODE ERKStep, Bogacki-Shampine 3(2), explicit)";
+            case Kind::Erk4:
+                return "erk4 (SUNDIALS ARKODE ERKStep, classic Runge-Kutta 4 with a "
+                       "first-same-as-last 3rd-order embedding, explicit)";
         }
         return "";
     }
@@ -222,19 +251,27 @@ class SundialsIntegrator : public TimeIntegrator {
             m_mem = ERKStepCreate(rhsCallback, t0, m_y, m_ctx);
             flag |= ERKStepSetUserData(m_mem, &m_data);
             flag |= ERKStepSVtolerances(m_mem, m_settings.rtol, m_atol);
-            flag |= ERKStepSetTableNum(m_mem, m_kind == Kind::Erk3 ? ARKODE_BOGACKI_SHAMPINE_4_2_3
+            if (m_kind == Kind::Erk4)
+                flag |= setClassicRk4Table(m_mem);
+            else
+                flag |=
+                    ERKStepSetTableNum(m_mem, m_kind == Kind::Erk3 ? ARKODE_BOGACKI_SHAMPINE_4_2_3
                                                                    : ARKODE_DORMAND_PRINCE_7_4_5);
             // erk3's outputs between steps: cubic Hermite interpolation from the step ends' states
             // and derivatives (both at hand: first same as last). erk keeps ARKODE's default
             // (degree 4 for Dormand-Prince, one more evaluation per step with an output in it):
             // with degree 3 its outputs move by up to ~1e-9 m, which is enough to change which
             // 130 m/s cycle the bifurcation job's first orbit lands on (measured).
-            if (m_kind == Kind::Erk3) flag |= ERKStepSetInterpolantDegree(m_mem, 3);
-            // erk3 runs at loose tolerances, where its step sits at the stability limit of the
-            // contact modes: ARKODE's explicit Gustafsson controller (for that regime) rejects
-            // fewer steps there than the default PID one (multibody model, 10 s at 130 m/s:
-            // 2.0 k instead of 2.8 k rejected steps, 12 % fewer evaluations, amplitude alike).
-            if (m_kind == Kind::Erk3) flag |= ERKStepSetAdaptivityMethod(m_mem, 3, 1, 0, nullptr);
+            if (m_kind == Kind::Erk3 || m_kind == Kind::Erk4)
+                flag |= ERKStepSetInterpolantDegree(m_mem, 3);
+            // erk3 and erk4 run at loose tolerances, where their step sits at the stability limit
+            // of the contact modes: ARKODE's explicit Gustafsson controller (for that regime)
+            // rejects fewer steps there than the default PID one (multibody model, 10 s at
+            // 130 m/s: erk3 2.0 k instead of 2.8 k rejected steps, 12 % fewer evaluations; erk4
+            // 28.4 k evaluations against 31.4 k (PI) to 64 k (the other controllers); amplitude
+            // alike).
+            if (m_kind == Kind::Erk3 || m_kind == Kind::Erk4)
+                flag |= ERKStepSetAdaptivityMethod(m_mem, 3, 1, 0, nullptr);
             flag |= ERKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
             if (m_settings.maxStep_s > 0) flag |= ERKStepSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= ERKStepSetMaxErrTestFails(m_mem, 20);
@@ -370,7 +407,9 @@ class SundialsIntegrator : public TimeIntegrator {
     }
 
   private:
-    bool explicitKind() const { return m_kind == Kind::Erk || m_kind == Kind::Erk3; }
+    bool explicitKind() const {
+        return m_kind == Kind::Erk || m_kind == Kind::Erk3 || m_kind == Kind::Erk4;
+    }
 
     // One step at a time to the first step end at or after tOut, each step end checked by the
     // system (a derailment is thrown from here, outside the C solver); the output is ERKStep's
@@ -438,11 +477,11 @@ class SundialsIntegrator : public TimeIntegrator {
 }  // namespace
 
 std::vector<std::string> sundialsIntegratorNames() {
-    return {"sdirk", "esdirk", "bdf", "erk", "erk3"};
+    return {"sdirk", "esdirk", "bdf", "erk", "erk3", "erk4"};
 }
 
 bool isExplicitSundialsSolver(const std::string& name) {
-    return name.empty() || name == "erk" || name == "erk3";
+    return name.empty() || name == "erk" || name == "erk3" || name == "erk4";
 }
 
 bool isSundialsSolver(const std::string& name) {
@@ -461,10 +500,11 @@ std::unique_ptr<TimeIntegrator> makeSundials(std::unique_ptr<OdeSystem> owned, O
                    : n == "esdirk" ? K::Esdirk
                    : n == "bdf"    ? K::Bdf
                    : n == "erk"    ? K::Erk
-                   : n == "erk3"
-                       ? K::Erk3
+                   : n == "erk3"   ? K::Erk3
+                   : n == "erk4"
+                       ? K::Erk4
                        : throw InputError("solver.name '" + n + "' is not a solver of " + whose +
-                                          " (known: erk, erk3, bdf, sdirk, esdirk)");
+                                          " (known: erk, erk3, erk4, bdf, sdirk, esdirk)");
     return std::make_unique<SundialsIntegrator>(std::move(owned), system, settings, kind);
 }
 

@@ -23,10 +23,10 @@ const std::string kStraight = BOGIE_SOURCE_DIR "/examples/scenarios/straight.yam
 // the scenario's initial state (q1 = 1 mm), final_state.csv is the last row of states.csv, the
 // normal forces at t = 0 carry the static axle load (each wheel N0 = 66.7 kN within 1 %: the
 // wheelset then starts 1 mm off centre, the table's N changes by 0.2 % there), and run.json
-// records the solver settings that ran (simbody_solver for the multibody model: erk3 at rtol 1e-5,
+// records the solver settings that ran (simbody_solver for the multibody model: erk4 at rtol 1e-5,
 // atol 1e-6, not the reference model's rtol 1e-8 / atol 1e-9) and the number of right-hand-side
-// evaluations (Bogacki-Shampine: 3 per accepted step, first same as last, plus the rejected
-// steps'; at least 3 per step).
+// evaluations (classic Runge-Kutta 4 with its first-same-as-last fifth stage: 4 per accepted
+// step plus the rejected steps'; at least 4 per step, where erk3 takes 3).
 TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
     bogie::test::TempDir d;
     std::string out;
@@ -36,7 +36,7 @@ TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
               0)
         << out;
     EXPECT_THAT(out, HasSubstr("model: simbody"));
-    EXPECT_THAT(out, HasSubstr("solver: simbody-erk3"));
+    EXPECT_THAT(out, HasSubstr("solver: simbody-erk4"));
     ASSERT_EQ(runCommand(kExe + " simulate " + kStraight + " --out " + d.file("ref") +
                              " --model reference --set end_time_s=0.2 --set solver.name=bdf -q",
                          out),
@@ -74,10 +74,10 @@ TEST(CliSimbody, SimulateWritesTheReferenceColumnsPlusSpinAngles) {
     }
     const auto run = nlohmann::json::parse(bogie::test::readFile(d.file("mb/run.json")));
     EXPECT_EQ(run["model"], "simbody");
-    EXPECT_EQ(run["solver"]["name"], "simbody-erk3");
+    EXPECT_EQ(run["solver"]["name"], "simbody-erk4");
     EXPECT_EQ(run["solver"]["rtol"].get<double>(), 1e-5);
     EXPECT_EQ(run["solver"]["atol"].get<double>(), 1e-6);
-    EXPECT_GE(run["rhs_evaluations"].get<long>(), 3 * run["steps"].get<long>());
+    EXPECT_GE(run["rhs_evaluations"].get<long>(), 4 * run["steps"].get<long>());
     const auto rr = nlohmann::json::parse(bogie::test::readFile(d.file("ref/run.json")));
     EXPECT_THAT(rr["solver"]["name"].get<std::string>(), HasSubstr("bdf"));
     EXPECT_EQ(rr["solver"]["rtol"].get<double>(), 1e-8);
@@ -166,10 +166,10 @@ TEST(CliSimbody, ExtraDegreeOfFreedomRunsThroughEveryAnalysis) {
 // recordings, the settling run that seeds an equilibrium's Newton) never run on an explicit
 // SUNDIALS solver, whose step control makes them rough: the multibody model maps every SUNDIALS
 // name to Simbody's RK Merson at rtol 1e-6 or tighter (an implicit name too, since the multibody
-// model would run erk3 for it), keeps its own integrators, and the reference model maps its
+// model would run erk4 for it), keeps its own integrators, and the reference model maps its
 // explicit solvers to BDF.
 TEST(CliSimbody, SmoothFlowsNeverRunOnAnExplicitSundialsSolver) {
-    for (const char* name : {"", "erk3", "erk", "bdf", "sdirk", "esdirk"}) {
+    for (const char* name : {"", "erk4", "erk3", "erk", "bdf", "sdirk", "esdirk"}) {
         bogie::SolverSettings s;
         s.name = name;
         s.rtol = 1e-5;
@@ -182,7 +182,7 @@ TEST(CliSimbody, SmoothFlowsNeverRunOnAnExplicitSundialsSolver) {
     rk3.rtol = 1e-7;
     EXPECT_EQ(bogie::smoothFlowSolver("simbody", rk3).name, "rk3");
     EXPECT_EQ(bogie::smoothFlowSolver("simbody", rk3).rtol, 1e-7);
-    for (const char* name : {"", "erk", "erk3"}) {
+    for (const char* name : {"", "erk", "erk3", "erk4"}) {
         bogie::SolverSettings s;
         s.name = name;
         EXPECT_EQ(bogie::smoothFlowSolver("reference", s).name, "bdf") << "'" << name << "'";

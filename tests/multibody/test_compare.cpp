@@ -173,7 +173,7 @@ TEST(Compare, ReportStatesUnitsInitialConditionSolversAndALinkThatResolves) {
     EXPECT_LT(diff.number(0, "reference_half_range"), 1.0);
     const std::string md = test::readFile(d.file("a/b/c/report.md"));
     EXPECT_NE(md.find("- Initial condition: q1 = 1 mm, others zero."), std::string::npos) << md;
-    EXPECT_NE(md.find("simbody (cooperrider.urdf): simbody-erk3, rtol 1e-05, atol 1e-06"),
+    EXPECT_NE(md.find("simbody (cooperrider.urdf): simbody-erk4, rtol 1e-05, atol 1e-06"),
               std::string::npos)
         << md;
     EXPECT_NE(md.find("rtol 1e-08, atol 1e-09"), std::string::npos) << md;

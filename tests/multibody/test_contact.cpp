@@ -248,14 +248,15 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     }
 }
 
-// The default solver, erk3 (ARKODE's explicit Bogacki-Shampine 3(2) with Simbody as its
+// The default solver, erk4 (ARKODE's explicit classic Runge-Kutta 4 with Simbody as its
 // right-hand side: rtol 1e-5, atol 1e-6 m, rates x 100 1/s, each spin speed carried as its
 // perturbation from rolling), against Simbody's RK Merson at rtol 1e-8 on the hunting cycle at
 // 130 m/s (2 s from tests/data/hunting-130mps-state.csv, outputs every 1 ms): q1's amplitude
 // (half peak-to-peak) within 0.2 % and its frequency within 0.1 % (the accuracy aimed at for the
-// defaults; measured 4e-5 and 3e-5), q1 within 1 % of the amplitude at every output (the phase
-// drift of 2 s; measured 1.8e-3), the spin angles integrated along with the rest (within 1 mrad
-// after 2 s, of about 570 rad), the energy of the two output states within 1e-5.
+// defaults; measured 1.1e-4 and 1.2e-5, erk3 4e-5 and 3e-5), q1 within 1 % of the amplitude at
+// every output (the phase drift of 2 s; measured 1.6e-3), the spin angles integrated along with the
+// rest (within 1 mrad after 2 s, of about 570 rad), the energy of the two output states within
+// 1e-5.
 TEST(MultibodyContact, DefaultSolverAgreesWithTightRungeKuttaMersonOnTheHuntingCycle) {
     MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
     mb.setProgram(program(130));
@@ -287,7 +288,7 @@ TEST(MultibodyContact, DefaultSolverAgreesWithTightRungeKuttaMersonOnTheHuntingC
     const double Ab = tight.run->amplitude(st::q1, 0.0, 2.0);
     const double fa = fast.run->frequency(st::q1, 2.0), fb = tight.run->frequency(st::q1, 2.0);
     std::printf(
-        "erk3 (defaults, %ld steps) against RK Merson at 1e-8 (%ld steps), 2 s at 130 m/s: q1 "
+        "erk4 (defaults, %ld steps) against RK Merson at 1e-8 (%ld steps), 2 s at 130 m/s: q1 "
         "amplitude %.5f against %.5f mm, frequency %.5f against %.5f Hz, every output within "
         "%.3g of the amplitude\n",
         fast.steps, tight.steps, Aa * 1e3, Ab * 1e3, fa, fb, worst / Ab);
@@ -306,13 +307,50 @@ TEST(MultibodyContact, DefaultSolverAgreesWithTightRungeKuttaMersonOnTheHuntingC
         << fast.energy << " J against " << tight.energy << " J";
 }
 
+// Why the default is erk4 and not Bogacki-Shampine (erk3, the default before): on the hunting
+// cycle at 130 m/s both take steps at the stability limit of the wheelset contact modes (230-270
+// Hz, almost undamped), sqrt(3) / |lambda| for erk3 with three evaluations a step, 2 sqrt(2) /
+// |lambda| for classic Runge-Kutta 4 with four. erk4 at its default tolerances then takes at
+// most 90 % of the evaluations of erk3 at the same tolerances over 2 s (measured 83 %: 6.2 k
+// against 7.4 k; 75 % over the 10 s of straight.yaml), with longer steps (at least 1.3 times,
+// measured 1.48; without erk4's stability interval the same steps), both within the
+// accuracy aims of q1's amplitude (0.2 %) of each other. A count, not a time: the evaluations
+// are what the wall time of the multibody model is made of. Seen failing with erk3's table in
+// erk4's place.
+TEST(MultibodyContact, DefaultSolverTakesFewerEvaluationsThanBogackiShampineOnTheHuntingCycle) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(130));
+    const StateVector y0 =
+        readStateFile(BOGIE_TEST_DIR "/data/hunting-130mps-state.csv", mb.layout());
+    auto run = [&](const std::string& name, IntegratorStats& st) {
+        SolverSettings s = defaultSimbodySolver();
+        s.name = name;
+        auto integ = makeSimbodyIntegrator(mb, s);
+        auto r = simulate(mb, *integ, y0, 2.0, 1e-3);
+        EXPECT_FALSE(r->result.solverFailed || r->result.derailed) << name;
+        st = integ->stats();
+        return r->amplitude(st::q1, 0.0, 2.0);
+    };
+    IntegratorStats s4, s3;
+    const double a4 = run("erk4", s4), a3 = run("erk3", s3);
+    std::printf(
+        "2 s at 130 m/s, default tolerances: erk4 %ld steps, %ld evaluations, q1 %.5f mm; "
+        "erk3 %ld steps, %ld evaluations, q1 %.5f mm\n",
+        s4.steps, s4.rhsEvaluations, a4 * 1e3, s3.steps, s3.rhsEvaluations, a3 * 1e3);
+    EXPECT_EQ(defaultSimbodySolver().name, "erk4");
+    EXPECT_LT(static_cast<double>(s4.rhsEvaluations),
+              0.85 * static_cast<double>(s3.rhsEvaluations));
+    EXPECT_GT(static_cast<double>(s3.steps), 1.4 * static_cast<double>(s4.steps));
+    EXPECT_NEAR(a4 / a3, 1.0, 2e-3);
+}
+
 // During a speed ramp the default solver carries each spin speed as beta = u - V(t)/r0, so its
 // derivative takes -dV/dt / r0: 2 s from the 60 m/s limit cycle
 // (tests/data/hunting-60mps-state.csv, flange contact) braking at 2 m/s per s, against Simbody's RK
 // Merson at rtol 1e-8 (which integrates u itself): the mean of each spin perturbation over the 2 s
-// within 1e-3 rad/s of RK Merson's (measured 5e-5; without the -dV/dt / r0 term, which the
+// within 1e-3 rad/s of RK Merson's (measured 9e-5; without the -dV/dt / r0 term, which the
 // longitudinal creep forces then balance at an offset, 1.5e-2 and 8e-3 rad/s, and q1 3.3 % off), q1
-// within 1 % of its amplitude at every output (measured 3.8e-3: the phase drift of 2 s of
+// within 1 % of its amplitude at every output (measured 3.6e-3: the phase drift of 2 s of
 // flange-contact hunting; pointwise the spin perturbations' spikes at each flange contact differ by
 // up to 2 % of their range for that reason).
 TEST(MultibodyContact, DefaultSolverFollowsASpeedRampLikeRungeKuttaMerson) {
@@ -346,7 +384,7 @@ TEST(MultibodyContact, DefaultSolverFollowsASpeedRampLikeRungeKuttaMerson) {
         ASSERT_GE(b, 0) << name;
         const double mf = mean(fast->rec.series(b)), mt = mean(tight->rec.series(b));
         std::printf(
-            "braking from 60 m/s at 2 m/s per s, mean %s over 2 s: erk3 %.5f, RK Merson "
+            "braking from 60 m/s at 2 m/s per s, mean %s over 2 s: erk4 %.5f, RK Merson "
             "1e-8 %.5f rad/s\n",
             name, mf, mt);
         EXPECT_NEAR(mf, mt, 1e-3) << name;

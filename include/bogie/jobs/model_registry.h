@@ -7,7 +7,7 @@
 /// - "reference": the report's hand-derived equations (ReferenceModel), SUNDIALS integrators;
 /// - "simbody":   the multibody model of a model file (MultibodyModel, default
 ///                models/cooperrider.urdf), Simbody as the right-hand side of SUNDIALS' explicit
-///                solvers (erk3, the default) or Simbody's integrators; reads `simbody_solver` if
+///                solvers (erk4, the default) or Simbody's integrators; reads `simbody_solver` if
 ///                the scenario has one, else `solver`.
 
 #include <memory>
@@ -65,11 +65,11 @@ nlohmann::json runInfoJson(const ModelSetup& m, const Scenario& s,
 
 /// The solver for flows that must be smooth functions of their start state (the settling run that
 /// seeds Newton for an equilibrium, the bifurcation job's shooting flows and orbit recordings):
-/// `s` itself, except for the explicit SUNDIALS solvers (erk, erk3: the defaults of the
-/// reference and the multibody model), whose step-size control makes them rough (README "The
-/// reference model"): then CVODE BDF at the same tolerances (reference model); for the multibody
-/// model every SUNDIALS name gives Simbody's RK Merson at rtol 1e-6 or tighter (the solver those
-/// flows were measured with).
+/// `s` itself, except for the explicit SUNDIALS solvers (erk, erk3, erk4; erk and erk4 the
+/// defaults of the reference and the multibody model), whose step-size control makes them rough
+/// (README "The reference model"): then CVODE BDF at the same tolerances (reference model); for
+/// the multibody model every SUNDIALS name gives Simbody's RK Merson at rtol 1e-6 or tighter (the
+/// solver those flows were measured with).
 SolverSettings smoothFlowSolver(const std::string& modelKind, SolverSettings s);
 
 /// The integrator for such flows on `m`'s model: m's own, or (smoothFlowSolver differs) the

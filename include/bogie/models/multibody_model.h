@@ -98,8 +98,9 @@ class MultibodyModel : public BogieModel {
 };
 
 /// Integrators over the full Simbody state (spin angles included):
-/// - "erk3" (default; empty name) and "erk": SUNDIALS ARKODE ERKStep (Bogacki-Shampine 3(2),
-///   Dormand-Prince 5(4)) with Simbody as the right-hand side; rtol, atol of positions [m, rad],
+/// - "erk4" (default; empty name), "erk3" and "erk": SUNDIALS ARKODE ERKStep (classic Runge-Kutta
+///   4 with a 3rd-order embedding, Bogacki-Shampine 3(2), Dormand-Prince 5(4)) with Simbody as
+///   the right-hand side; rtol, atol of positions [m, rad],
 ///   atol x rateScale_per_s of rates, each spin speed carried as its perturbation from rolling;
 /// - Simbody's own: "rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes" (BDF with Newton
 ///   iteration); accuracy = settings.rtol (relative only).

@@ -28,8 +28,8 @@ struct SolverSettings {
     /// amplitudes, then no longer set the step. 1: one atol for every state (before). Measured
     /// (bench_work_precision): 3.6 times fewer steps on the 130 m/s limit cycle, amplitude within
     /// 2e-5 and frequency within 1e-6 of the rtol 1e-10 run, the nonlinear critical speed
-    /// unchanged. SUNDIALS solvers only (the multibody model's erk3 and erk too); Simbody's own
-    /// integrators weigh their states themselves.
+    /// unchanged. SUNDIALS solvers only (the multibody model's erk4, erk3 and erk too); Simbody's
+    /// own integrators weigh their states themselves.
     double rateScale_per_s = 100;
     double maxStep_s = 0;     ///< 0: no limit
     long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
@@ -38,14 +38,15 @@ struct SolverSettings {
 };
 
 /// The multibody model's default solver (`simbody_solver` unless the scenario says otherwise):
-/// erk3 at rtol 1e-5, atol 1e-6 m (rates x 100 1/s). Its step sits at the stability limit of the
-/// wheelset contact modes; on the 130 m/s limit cycle the amplitude is within 2.3e-5 and the
-/// frequency within 2e-6 of Simbody's RK Merson at 1e-9, in a third of RK Merson's time at its
-/// former default 1e-6 (bench_work_precision, README "Work precision").
+/// erk4 at rtol 1e-5, atol 1e-6 m (rates x 100 1/s). Its step sits at the stability limit of the
+/// wheelset contact modes (2 sqrt 2 / |lambda|, |lambda| ~ 1700 1/s), where classic Runge-Kutta 4
+/// takes 25 % fewer evaluations than Bogacki-Shampine (erk3, the default before); on the 130 m/s
+/// limit cycle the amplitude and frequency are within the aims 0.2 % / 0.1 % of Simbody's RK
+/// Merson at 1e-9 (README "Work precision" and "Speed").
 inline SolverSettings defaultSimbodySolver() {
     SolverSettings s;
     s.scenarioKey = "simbody_solver";
-    s.name = "erk3";
+    s.name = "erk4";
     s.rtol = 1e-5;
     s.atol = 1e-6;
     return s;
@@ -96,7 +97,12 @@ class TimeIntegrator {
 /// "erk3":            ARKODE ERKStep, explicit Bogacki-Shampine 3(2), 3 evaluations a step
 ///                    (first same as last): for loose tolerances, where the step is held by the
 ///                    stability of the contact modes (sqrt(3) / |lambda|) rather than by
-///                    accuracy (the multibody model's default, README "Work precision");
+///                    accuracy (the multibody model's default before erk4);
+/// "erk4":            ARKODE ERKStep, explicit classic Runge-Kutta 4 with a first-same-as-last
+///                    3rd-order embedding (our Butcher table), 4 evaluations a step: where the
+///                    step is held by the stability of the lightly damped contact modes
+///                    (2 sqrt(2) / |lambda|: 0.71 a evaluation against erk3's 0.58), as the
+///                    multibody model's at its default tolerances (its default);
 /// "bdf":             CVODE variable-order BDF, dense Newton, finite-difference Jacobian (the
 ///                    bifurcation job's shooting flows: smooth in their start state);
 /// "sdirk":           ARKODE ARKStep, fully implicit, SDIRK 5-stage 4th order (Hairer-Wanner),
@@ -140,7 +146,7 @@ std::unique_ptr<TimeIntegrator> makeSundialsIntegrator(OdeSystem& system,
 /// Names accepted by makeSundialsIntegrator.
 std::vector<std::string> sundialsIntegratorNames();
 
-/// True for the explicit solvers ("erk", the default when the name is empty, and "erk3").
+/// True for the explicit solvers ("erk", the default when the name is empty, "erk3", "erk4").
 bool isExplicitSundialsSolver(const std::string& name);
 /// True for a name makeSundialsIntegrator accepts (the empty name: its default).
 bool isSundialsSolver(const std::string& name);

@@ -39,9 +39,9 @@
 /// solver: {name: sdirk, rtol: 1.0e-8, atol: 1.0e-10, max_step_s: 0.01}
 /// #   reference model: erk (ARKODE Dormand-Prince, default) | bdf (CVODE) |
 /// #   sdirk (ARKODE SDIRK4, as the report) | esdirk;
-/// #   simbody: erk3 (ARKODE Bogacki-Shampine, default) | erk | rk-merson | rk3 | rk2 |
+/// #   simbody: erk4 (ARKODE classic Runge-Kutta 4, default) | erk3 | erk | rk-merson | rk3 | rk2 |
 /// #   semi-explicit-euler2 | cpodes
-/// simbody_solver: {name: erk3, rtol: 1.0e-5, atol: 1.0e-6}   # used instead of `solver` by the simbody
+/// simbody_solver: {name: erk4, rtol: 1.0e-5, atol: 1.0e-6}   # used instead of `solver` by the simbody
 /// #   model, so that one scenario holds the settings of both (e.g. for `bogie compare`)
 /// model_file: models/cooperrider.urdf   # multibody model only
 /// analysis:                     # settings of the stability analyses (all optional)

@@ -1,7 +1,8 @@
 // Integrators of the multibody model over the full Simbody state (the spin angles and the
 // track-frame coordinates included), behind the TimeIntegrator interface, and the "simbody"
 // model-factory hook:
-// - SUNDIALS' explicit Runge-Kutta solvers ("erk3", the default, and "erk"), with Simbody as the
+// - SUNDIALS' explicit Runge-Kutta solvers ("erk4", the default, "erk3" and "erk"), with Simbody as
+// the
 //   right-hand side: each evaluation sets the state, prescribes the track frames and realizes
 //   through Acceleration. Tolerances and error weights as for the reference model (positions atol,
 //   rates atol x rate_scale_per_s), each spin speed carried as its perturbation from rolling.
@@ -17,6 +18,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -81,7 +83,8 @@ class SimbodyStateOde : public OdeSystem {
         m_impl.system->realize(m_work, SimTK::Stage::Acceleration);
         const SimTK::Vector& Yd = m_work.getYDot();
         if (ydot.size() != Yd.size()) ydot.resize(Yd.size());
-        for (int i = 0; i < Yd.size(); ++i) ydot[i] = Yd[i];
+        std::copy(Yd.getContiguousScalarData(), Yd.getContiguousScalarData() + Yd.size(),
+                  ydot.data());
         if (!m_spin.empty()) {
             const double Vdot = mb::trackKinematics(m_impl.shared.program, t).Vdot;
             for (const Spin& sp : m_spin) ydot[m_nq + sp.ui] -= Vdot / sp.r0;
@@ -107,23 +110,30 @@ class SimbodyStateOde : public OdeSystem {
         return describeLargestState(x, m_impl.layout);
     }
 
-    // y at t into the Simbody state s, with the track frames prescribed at t.
+    // y at t into the Simbody state s, with the track frames prescribed at t (prescribing
+    // realizes Position).
     void unpack(double t, const StateVector& y, SimTK::State& s) const {
+        unpackUnprescribed(t, y, s);
+        m_impl.system->prescribe(s);
+    }
+    // y at t into s, the track frames' coordinates as y carries them (the interpolant's, at an
+    // output between steps): enough to read the model's coordinates, not to realize s.
+    void unpackUnprescribed(double t, const StateVector& y, SimTK::State& s) const {
         s.setTime(t);
         SimTK::Vector& Y = s.updY();
-        for (int i = 0; i < Y.size(); ++i) Y[i] = y[i];
+        // one copy (Simbody's element access is a bounds-checked library call, ~3 % of a run)
+        std::copy(y.data(), y.data() + Y.size(), Y.updContiguousScalarData());
         if (!m_spin.empty()) {
             const double V = mb::trackKinematics(m_impl.shared.program, t).V;
             for (const Spin& sp : m_spin) Y[m_nq + sp.ui] += V / sp.r0;
         }
-        m_impl.system->prescribe(s);
     }
 
   private:
     void pack(const SimTK::State& s, StateVector& y) const {
         const SimTK::Vector& Y = s.getY();
         y.resize(Y.size());
-        for (int i = 0; i < Y.size(); ++i) y[i] = Y[i];
+        std::copy(Y.getContiguousScalarData(), Y.getContiguousScalarData() + Y.size(), y.data());
         if (!m_spin.empty()) {
             const double V = mb::trackKinematics(m_impl.shared.program, s.getTime()).V;
             for (const Spin& sp : m_spin) y[m_nq + sp.ui] -= V / sp.r0;
@@ -218,12 +228,23 @@ class SundialsOnSimbody : public SimbodyStateIntegrator {
             m_integ = makeSundialsIntegrator(m_ode, m_settings);
         m_integ->initialize(t0, m_Y0);
         m_out = m_impl.state;
+        m_outPrescribed = true;
     }
 
+    // The output state is set, not prescribed: its readers (the model's state, the spin angles,
+    // a joint's coordinate) need its coordinates only; energy() prescribes it (a Position
+    // realization saved at each output: 6 % of `bogie simulate --model simbody`).
     const StateVector& advanceTo(double tOut) override {
         if (!m_integ) throw SolverError("simbody integrator: advanceTo() before initialize()");
-        m_ode.unpack(tOut, m_integ->advanceTo(tOut), m_out);
+        m_ode.unpackUnprescribed(tOut, m_integ->advanceTo(tOut), m_out);
+        m_outPrescribed = false;
         return output(m_out);
+    }
+
+    double energy() const override {
+        if (!m_outPrescribed) m_impl.system->prescribe(m_out);  // the track frames at its time
+        m_outPrescribed = true;
+        return SimbodyStateIntegrator::energy();
     }
 
     IntegratorStats stats() const override {
@@ -238,7 +259,8 @@ class SundialsOnSimbody : public SimbodyStateIntegrator {
     SolverSettings m_settings;
     std::unique_ptr<TimeIntegrator> m_integ;
     StateVector m_Y0;
-    SimTK::State m_out;  ///< the output state (set and prescribed at each advanceTo)
+    mutable SimTK::State m_out;  ///< the output state (set at each advanceTo)
+    mutable bool m_outPrescribed = false;
 };
 
 class SimbodyIntegratorImpl : public SimbodyStateIntegrator {
@@ -403,23 +425,23 @@ class SimbodyIntegratorImpl : public SimbodyStateIntegrator {
 
 std::vector<std::string> simbodyIntegratorNames() {
     // Measured on straight track at 130 m/s (docs/multibody-model.md, README "Work precision"):
-    // erk3, erk, rk-merson, rk3 and rk2 agree; semi-explicit-euler2 is within 0.6 % in hunting
-    // frequency. Simbody's RK Feldberg (decays to the centred state at rtol 1e-5) and Verlet
-    // (derails at 1e-4) were unreliable here and are not offered.
-    return {"erk3", "erk", "rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
+    // erk4, erk3, erk, rk-merson, rk3 and rk2 agree; semi-explicit-euler2 is within 0.6 % in
+    // hunting frequency. Simbody's RK Feldberg (decays to the centred state at rtol 1e-5) and
+    // Verlet (derails at 1e-4) were unreliable here and are not offered.
+    return {"erk4", "erk3", "erk", "rk-merson", "rk3", "rk2", "semi-explicit-euler2", "cpodes"};
 }
 
 std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
                                                       const SolverSettings& settings,
                                                       std::string* warning) {
-    std::string kind = settings.name.empty() ? "erk3" : settings.name;
+    std::string kind = settings.name.empty() ? "erk4" : settings.name;
     if (isImplicitSundialsName(kind)) {
         if (warning)
             *warning = "solver '" + kind +
                        "' is a reference-model (SUNDIALS implicit) solver; the simbody "
-                       "model uses erk3 (choose with simbody_solver.name: erk3 | erk | "
+                       "model uses erk4 (choose with simbody_solver.name: erk4 | erk3 | erk | "
                        "rk-merson | rk3 | rk2 | semi-explicit-euler2 | cpodes)";
-        kind = "erk3";
+        kind = "erk4";
     }
     bool known = false;
     for (const auto& n : simbodyIntegratorNames()) known = known || n == kind;
@@ -428,7 +450,7 @@ std::unique_ptr<TimeIntegrator> makeSimbodyIntegrator(MultibodyModel& model,
         for (const auto& n : simbodyIntegratorNames()) list += (list.empty() ? "" : ", ") + n;
         throw InputError("unknown simbody solver '" + kind + "' (known: " + list + ")");
     }
-    if (kind == "erk3" || kind == "erk") {
+    if (kind == "erk4" || kind == "erk3" || kind == "erk") {
         SolverSettings s = settings;
         s.name = kind;
         return std::make_unique<SundialsOnSimbody>(model, s);

@@ -1,0 +1,122 @@
+// The explicit SUNDIALS solvers' methods on the linear oscillator x'' = -w^2 x (the model of a
+// lightly damped contact mode), where their properties are closed forms: with the error control
+// out of the way (tolerances of 1e3, so every step is accepted, and a maximum step h, so every
+// step is h) each step multiplies the oscillator's state by the method's stability polynomial
+// R(i h w), and the global error after a fixed time falls as h^p for a method of order p.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "bogie/models/state_layout.h"
+#include "bogie/models/time_integrator.h"
+
+namespace {
+
+using bogie::StateVector;
+
+// y = (x [m], v [m/s]); x' = v, v' = -w^2 x.
+class Oscillator : public bogie::OdeSystem {
+  public:
+    explicit Oscillator(double w_rad_per_s) : m_w(w_rad_per_s) {
+        m_layout.addFirstOrder("x", "m");
+        m_layout.addFirstOrder("v", "m/s");
+    }
+    const bogie::StateLayout& layout() const override { return m_layout; }
+    void rhs(double, const StateVector& y, StateVector& ydot) override {
+        ydot.resize(2);
+        ydot[0] = y[1];
+        ydot[1] = -m_w * m_w * y[0];
+    }
+
+  private:
+    double m_w;
+    bogie::StateLayout m_layout;
+};
+
+// Steps of h [s] (every one accepted; the first few shorter: ARKODE's initial step grows to h)
+// from x = 1 m, v = 0 to t = T [s]; returns the state.
+StateVector fixedSteps(const std::string& solver, double w, double h, double T,
+                       bogie::IntegratorStats* stats = nullptr) {
+    Oscillator osc(w);
+    bogie::SolverSettings s;
+    s.name = solver;
+    s.rtol = 1e3;
+    s.atol = 1e3;
+    s.rateScale_per_s = 1;
+    s.maxStep_s = h;
+    auto integ = bogie::makeSundialsIntegrator(osc, s);
+    StateVector y0(2);
+    y0 << 1.0, 0.0;
+    integ->initialize(0.0, y0);
+    const StateVector y = integ->advanceTo(T);
+    if (stats) *stats = integ->stats();
+    return y;
+}
+
+// The oscillator's energy per unit mass over its start value: (v^2 + w^2 x^2) / w^2.
+double energyRatio(const StateVector& y, double w) {
+    return (y[1] * y[1] + w * w * y[0] * y[0]) / (w * w);
+}
+
+}  // namespace
+
+// erk4 (classic Runge-Kutta 4 with a first-same-as-last 3rd-order embedding) is of order 4: on
+// the oscillator (w = 2 pi rad/s, 1 s: one period) the error at the end falls 16-fold when the
+// step halves (h = 1/40 -> 1/80 s; the ratio within 10 %: the next term of the error is h^5,
+// a few per cent at these steps), erk3 (Bogacki-Shampine 3(2)) 8-fold. Seen failing with the
+// table's b (1/6, 1/3, 1/3, 1/6) changed to (1/6, 1/6, 1/2, 1/6), a method of order 2 (ratio
+// 4.0), and with Bogacki-Shampine's table in its place (8.0).
+TEST(ExplicitSolvers, Erk4IsOfOrderFourAndErk3OfOrderThree) {
+    const double w = 2 * M_PI;
+    auto error = [&](const std::string& solver, double h) {
+        const StateVector y = fixedSteps(solver, w, h, 1.0);
+        return std::hypot(y[0] - std::cos(w), (y[1] + w * std::sin(w)) / w);
+    };
+    const double r4 = error("erk4", 1.0 / 40) / error("erk4", 1.0 / 80);
+    const double r3 = error("erk3", 1.0 / 40) / error("erk3", 1.0 / 80);
+    std::printf("error ratio when the step halves: erk4 %.3f (16 for order 4), erk3 %.3f (8)\n", r4,
+                r3);
+    EXPECT_NEAR(r4 / 16, 1.0, 0.1);
+    EXPECT_NEAR(r3 / 8, 1.0, 0.1);
+}
+
+// The reason erk4 is the multibody model's default: its stability interval on the imaginary axis
+// (|R(iy)| <= 1 for |y| <= 2 sqrt 2 = 2.83) against erk3's (sqrt 3 = 1.73). Each is bracketed
+// within 2 % by 200 steps at h w just inside and just outside it: |R| = 0.987 (erk3, h w =
+// 1.70) and 0.931 (erk4, 2.80) inside, the energy ratio after 200 steps at most 1 (|R|^400 =
+// 5.7e-3 and 3.3e-13; measured 5.7e-3 and 1.6e-14: the first steps are shorter and the output
+// is the interpolant's); 1.013 (erk3, 1.76) and 1.082 (erk4, 2.86) outside, the energy ratio at
+// least 100 (|R|^400 = 170 and 4.8e13; measured 170 and 1.2e10). R is the method's stability
+// polynomial: 1 + z + z^2/2 + z^3/6 for Bogacki-Shampine, plus z^4/24 for classic Runge-Kutta 4.
+// Counted: four evaluations a step for erk4 (its fifth stage is the next step's first), three for
+// erk3, plus 1-3 at the start (the first stage and ARKODE's initial-step estimate). Seen failing
+// with erk4's table set to Bogacki-Shampine's.
+TEST(ExplicitSolvers, StabilityIntervalsOnTheImaginaryAxisAreRungeKuttas) {
+    const double w = 1700;  // rad/s, the multibody model's wheelset contact modes (~270 Hz)
+    const int n = 200;
+    struct Case {
+        const char* solver;
+        double hw;
+        bool stable;
+        int evaluationsPerStep;
+    };
+    for (const Case& c : {Case{"erk3", 1.70, true, 3}, Case{"erk3", 1.76, false, 3},
+                          Case{"erk4", 2.80, true, 4}, Case{"erk4", 2.86, false, 4}}) {
+        const double h = c.hw / w;
+        bogie::IntegratorStats st;
+        const double E = energyRatio(fixedSteps(c.solver, w, h, n * h, &st), w);
+        std::printf("%s at h w = %.2f: energy ratio %.3g after %ld steps, %ld evaluations\n",
+                    c.solver, c.hw, E, st.steps, st.rhsEvaluations);
+        if (c.stable)
+            EXPECT_LE(E, 1.0) << c.solver << " at h w = " << c.hw;
+        else
+            EXPECT_GE(E, 100.0) << c.solver << " at h w = " << c.hw;
+        EXPECT_GE(st.steps, n) << c.solver;
+        const long extra = st.rhsEvaluations - c.evaluationsPerStep * st.steps;
+        EXPECT_GE(extra, 1) << c.solver;
+        EXPECT_LE(extra, 3) << c.solver;
+    }
+}
