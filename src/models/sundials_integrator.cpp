@@ -257,8 +257,9 @@ class SundialsIntegrator : public TimeIntegrator {
                 flag |=
                     ERKStepSetTableNum(m_mem, m_kind == Kind::Erk3 ? ARKODE_BOGACKI_SHAMPINE_4_2_3
                                                                    : ARKODE_DORMAND_PRINCE_7_4_5);
-            // erk3's outputs between steps: cubic Hermite interpolation from the step ends' states
-            // and derivatives (both at hand: first same as last). erk keeps ARKODE's default
+            // erk3's and erk4's outputs between steps: cubic Hermite interpolation from the step
+            // ends' states and derivatives (both at hand: first same as last; its error, O(h^4),
+            // is of the order of erk4's global error). erk keeps ARKODE's default
             // (degree 4 for Dormand-Prince, one more evaluation per step with an output in it):
             // with degree 3 its outputs move by up to ~1e-9 m, which is enough to change which
             // 130 m/s cycle the bifurcation job's first orbit lands on (measured).

@@ -4,9 +4,10 @@
 // Dormand-Prince (erk, the default, atol 1e-9), Bogacki-Shampine (erk3 at rtol 1e-k, atol
 // 1e-(k+1): faster, not the default, README "Work precision") and CVODE BDF (atol 1e-9), the
 // argument k giving rtol 1e-k;
-// multibody: ARKODE ERKStep Bogacki-Shampine (erk3, the default: rtol 1e-k, atol 1e-(k+1)) over
-// the Simbody state, Simbody's RK Merson (its former default, rtol 1e-6) and CPodes (BDF); the
-// full car (models/full-car.urdf, 66 states, DYTSI's parameters, cubic table) from ws1_y = 1 mm.
+// multibody: ARKODE ERKStep classic Runge-Kutta 4 (erk4, the default: rtol 1e-k, atol 1e-(k+1))
+// and Bogacki-Shampine (erk3, the default before, same tolerances) over the Simbody state,
+// Simbody's RK Merson (the default before those, rtol 1e-6) and CPodes (BDF); the full car
+// (models/full-car.urdf, 66 states, DYTSI's parameters, cubic table) from ws1_y = 1 mm.
 // Counter sim_s_per_wall_s.
 // BM_Rhs_*: one right-hand side evaluation of each model at a hunting state, its time and the heap
 // allocations it makes (allocs_per_rhs, counted by the operator new of this program). bogie's own
@@ -88,12 +89,12 @@ void BM_Reference_ERK3(benchmark::State& state) { reference(state, "erk3"); }
 void BM_Reference_ERK(benchmark::State& state) { reference(state, "erk"); }
 void BM_Reference_BDF(benchmark::State& state) { reference(state, "bdf"); }
 
-// rtol 1e-k (k the benchmark's argument); for erk3 atol 1e-(k+1), as its default pair.
+// rtol 1e-k (k the benchmark's argument); for erk4 and erk3 atol 1e-(k+1), the default pair.
 SolverSettings multibodySolver(benchmark::State& state, const char* solver) {
     SolverSettings s;
     s.name = solver;
     s.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-    if (s.name == "erk3") s.atol = s.rtol / 10;
+    if (s.name == "erk4" || s.name == "erk3") s.atol = s.rtol / 10;
     return s;
 }
 void multibody(benchmark::State& state, const char* solver) {
@@ -102,6 +103,7 @@ void multibody(benchmark::State& state, const char* solver) {
     auto integ = makeSimbodyIntegrator(model, multibodySolver(state, solver));
     run(state, model, *integ);
 }
+void BM_Multibody_ERK4(benchmark::State& state) { multibody(state, "erk4"); }
 void BM_Multibody_ERK3(benchmark::State& state) { multibody(state, "erk3"); }
 void BM_Multibody_RKMerson(benchmark::State& state) { multibody(state, "rk-merson"); }
 void BM_Multibody_CPodes(benchmark::State& state) { multibody(state, "cpodes"); }
@@ -133,6 +135,7 @@ void fullCarRun(benchmark::State& state, const char* solver) {
     state.counters["sim_s_per_wall_s"] = tEnd / wall;
     state.counters["steps"] = static_cast<double>(steps);
 }
+void BM_FullCar_ERK4(benchmark::State& state) { fullCarRun(state, "erk4"); }
 void BM_FullCar_ERK3(benchmark::State& state) { fullCarRun(state, "erk3"); }
 void BM_FullCar_RKMerson(benchmark::State& state) { fullCarRun(state, "rk-merson"); }
 
@@ -177,9 +180,11 @@ void BM_Rhs_FullCar(benchmark::State& state) {
 BENCHMARK(BM_Reference_ERK)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_ERK3)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Reference_BDF)->Arg(8)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_Multibody_ERK4)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_ERK3)->Arg(5)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_RKMerson)->Arg(6)->Arg(5)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Multibody_CPodes)->Arg(6)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_FullCar_ERK4)->Arg(5)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_FullCar_ERK3)->Arg(5)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_FullCar_RKMerson)->Arg(6)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Rhs_Reference)->Unit(benchmark::kMicrosecond);

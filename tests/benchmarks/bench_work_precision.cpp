@@ -143,7 +143,10 @@ std::vector<Config> configs() {
             v.push_back({"reference", "erk", rtol, atol, 100});
     for (double rtol : {1e-6, 1e-8}) v.push_back({"reference", "erk", rtol, 1e-9, 1});
     for (double rtol : {1e-5, 1e-6, 1e-7}) v.push_back({"reference", "erk3", rtol, rtol / 10, 100});
+    for (double rtol : {1e-5, 1e-6, 1e-7}) v.push_back({"reference", "erk4", rtol, rtol / 10, 100});
     v.push_back({"multibody", "rk-merson", 1e-9, 1e-9, 1, true});
+    for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7})
+        v.push_back({"multibody", "erk4", rtol, rtol / 10, 100});
     for (double rtol : {1e-4, 1e-5, 1e-6, 1e-7})
         v.push_back({"multibody", "erk3", rtol, rtol / 10, 100});
     for (double rtol : {1e-5, 1e-7}) v.push_back({"multibody", "erk", rtol, rtol / 100, 100});
@@ -166,6 +169,8 @@ std::vector<Config> nonlinearConfigs() {
             {"reference", "erk", 1e-6, 1e-8, 100},
             {"reference", "erk3", 1e-6, 1e-7, 100},
             {"multibody", "rk-merson", 1e-8, 1e-9, 1, true},
+            {"multibody", "erk4", 1e-5, 1e-6, 100},
+            {"multibody", "erk4", 1e-6, 1e-7, 100},
             {"multibody", "erk3", 1e-5, 1e-6, 100},
             {"multibody", "erk3", 1e-6, 1e-7, 100},
             {"multibody", "rk-merson", 1e-6, 1e-9, 1},
@@ -208,10 +213,10 @@ void writeOutputs(const std::string& dir) {
     }
     if (!gnuplotAvailable()) return;
     // one series per model, solver and rate scale: the points of its tolerances (atol fixed, or
-    // a fixed fraction of rtol: erk3's rtol / 10, the multibody model's erk rtol / 100)
+    // a fixed fraction of rtol: erk3's and erk4's rtol / 10, the multibody model's erk rtol / 100)
     std::vector<PlotSeries> amp, freq, crit;
     auto atolPerRtol = [](const Config& c) {
-        if (c.solver == "erk3") return 0.1;
+        if (c.solver == "erk3" || c.solver == "erk4") return 0.1;
         if (c.solver == "erk" && c.model == "multibody") return 0.01;
         return 0.0;
     };
@@ -245,8 +250,8 @@ void writeOutputs(const std::string& dir) {
         const std::string select = selectOf("cycle", c);
         // the explicit solver's series drawn with squares and thicker lines (more series than
         // gnuplot has colours)
-        const std::string style =
-            c.solver == "erk" || c.solver == "erk3" ? "linespoints pt 5 lw 2" : "linespoints pt 7";
+        const bool explicitRk = c.solver == "erk" || c.solver == "erk3" || c.solver == "erk4";
+        const std::string style = explicitRk ? "linespoints pt 5 lw 2" : "linespoints pt 7";
         amp.push_back({csv, "(" + select + " ? $8 : 1/0):13", name, style});
         freq.push_back({csv, "(" + select + " ? $8 : 1/0):14", name, style});
     }
@@ -258,9 +263,10 @@ void writeOutputs(const std::string& dir) {
         for (const auto& x : crit) seen = seen || x.title == name;
         if (seen) continue;
         crit.push_back({csv, "(" + selectOf("nonlinear", c) + " ? $8 : 1/0):12", name,
-                        c.truth                                   ? "points pt 6 ps 2"
-                        : c.solver == "erk" || c.solver == "erk3" ? "linespoints pt 5 lw 2"
-                                                                  : "linespoints pt 7"});
+                        c.truth ? "points pt 6 ps 2"
+                        : c.solver == "erk" || c.solver == "erk3" || c.solver == "erk4"
+                            ? "linespoints pt 5 lw 2"
+                            : "linespoints pt 7"});
     }
     const std::string logs = "set logscale xy\nset format y '%.0e'\nset datafile missing 'nan'\n";
     linePlot(dir + "/work_precision_cycle.png",
