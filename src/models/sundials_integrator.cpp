@@ -19,24 +19,13 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/models/time_integrator.h"
+#include "classic_rk4_table.h"
 #include "dense_solver_ops.h"
 #include "serial_vector_ops.h"
 
 namespace bogie {
 
-namespace {
-
-// The classic Runge-Kutta method of order 4 (c = 0, 1/2, 1/2, 1; b = 1/6, 1/3, 1/3, 1/6) with a
-// fifth stage at the step's end, f(t + h, y_n+1) (first same as last: the next step's first
-// stage), that carries an embedded method of order 3, b^ = (1/6, 1/3, 1/3, 0, 1/6): it meets the
-// four order-3 conditions (sum b^ = 1, sum b^ c = 1/2, sum b^ c^2 = 1/3, sum b^ A c = 1/6) and
-// not sum b^ A c^2 = 1/12, so the error estimate is h (f_4 - f_5) / 6, O(h^4). Four evaluations a
-// step. Its stability interval on the imaginary axis, |R(iy)| <= 1 for |y| <= 2 sqrt 2 = 2.83,
-// is 0.71 a evaluation against 0.58 for Bogacki-Shampine 3(2) (sqrt 3 for three), the reason to
-// use it where the step sits at the stability limit of lightly damped modes (the multibody
-// model's wheelset contact modes at 230-270 Hz: 28 k evaluations for 10 s at 130 m/s against
-// erk3's 38 k). Returns ERKStepSetTable's flag.
-int setClassicRk4Table(void* mem) {
+ARKodeButcherTable makeClassicRk4Table() {
     sunrealtype c[5] = {0, 0.5, 0.5, 1, 1};
     sunrealtype A[25] = {0,       0,       0,       0,       0,  //
                          0.5,     0,       0,       0,       0,  //
@@ -45,7 +34,14 @@ int setClassicRk4Table(void* mem) {
                          1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
     sunrealtype b[5] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6, 0};
     sunrealtype d[5] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 0, 1.0 / 6};
-    ARKodeButcherTable B = ARKodeButcherTable_Create(5, 4, 3, c, A, b, d);
+    return ARKodeButcherTable_Create(5, 4, 3, c, A, b, d);
+}
+
+namespace {
+
+// erk4's table (classic_rk4_table.h) into the solver; returns ERKStepSetTable's flag.
+int setClassicRk4Table(void* mem) {
+    ARKodeButcherTable B = makeClassicRk4Table();
     if (!B) return -1;
     const int flag = ERKStepSetTable(mem, B);  // ERKStep keeps a copy
     ARKodeButcherTable_Free(B);

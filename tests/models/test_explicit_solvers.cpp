@@ -12,6 +12,7 @@
 
 #include "bogie/models/state_layout.h"
 #include "bogie/models/time_integrator.h"
+#include "models/classic_rk4_table.h"
 
 namespace {
 
@@ -63,10 +64,30 @@ double energyRatio(const StateVector& y, double w) {
 
 }  // namespace
 
+// erk4's Butcher table, checked by ARKODE's own order conditions (ARKodeButcherTable_CheckOrder,
+// the conditions up to order 6 evaluated on the table): the method of order 4 and its embedding of
+// order 3 (the error estimate; the oscillator tests below run with the error control out of the
+// way), five stages, the last one first same as last (its row of A is b, c = 1: four evaluations
+// a step). Seen failing with b^ set to b (an embedding of order 4) and with c4 = 0.9 (c then no
+// longer the row sums of A: no order at all, the checker returns -1).
+TEST(ExplicitSolvers, Erk4TableIsOfOrderFourWithAnEmbeddingOfOrderThree) {
+    ARKodeButcherTable B = bogie::makeClassicRk4Table();
+    ASSERT_NE(B, nullptr);
+    int q = 0, p = 0;
+    const int flag = ARKodeButcherTable_CheckOrder(B, &q, &p, nullptr);
+    EXPECT_EQ(flag, 0) << "the orders the table declares differ from its conditions'";
+    EXPECT_EQ(q, 4);
+    EXPECT_EQ(p, 3);
+    EXPECT_EQ(B->stages, 5);
+    EXPECT_EQ(B->c[4], 1.0);
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(B->A[4][j], B->b[j]) << j;
+    ARKodeButcherTable_Free(B);
+}
+
 // erk4 (classic Runge-Kutta 4 with a first-same-as-last 3rd-order embedding) is of order 4: on
 // the oscillator (w = 2 pi rad/s, 1 s: one period) the error at the end falls 16-fold when the
-// step halves (h = 1/40 -> 1/80 s; the ratio within 10 %: the next term of the error is h^5,
-// a few per cent at these steps), erk3 (Bogacki-Shampine 3(2)) 8-fold. Seen failing with the
+// step halves (h = 1/40 -> 1/80 s; the ratio within 2 %: the next term of the error is h^5,
+// measured 0.02 % here), erk3 (Bogacki-Shampine 3(2)) 8-fold. Seen failing with the
 // table's b (1/6, 1/3, 1/3, 1/6) changed to (1/6, 1/6, 1/2, 1/6), a method of order 2 (ratio
 // 4.0), and with Bogacki-Shampine's table in its place (8.0).
 TEST(ExplicitSolvers, Erk4IsOfOrderFourAndErk3OfOrderThree) {
@@ -79,8 +100,8 @@ TEST(ExplicitSolvers, Erk4IsOfOrderFourAndErk3OfOrderThree) {
     const double r3 = error("erk3", 1.0 / 40) / error("erk3", 1.0 / 80);
     std::printf("error ratio when the step halves: erk4 %.3f (16 for order 4), erk3 %.3f (8)\n", r4,
                 r3);
-    EXPECT_NEAR(r4 / 16, 1.0, 0.1);
-    EXPECT_NEAR(r3 / 8, 1.0, 0.1);
+    EXPECT_NEAR(r4 / 16, 1.0, 0.02);
+    EXPECT_NEAR(r3 / 8, 1.0, 0.02);
 }
 
 // The reason erk4 is the multibody model's default: its stability interval on the imaginary axis

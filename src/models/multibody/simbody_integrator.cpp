@@ -121,6 +121,9 @@ class SimbodyStateOde : public OdeSystem {
     void unpackUnprescribed(double t, const StateVector& y, SimTK::State& s) const {
         s.setTime(t);
         SimTK::Vector& Y = s.updY();
+        if (y.size() != Y.size())
+            throw SolverError("simbody integrator: a state of " + std::to_string(y.size()) +
+                              " values for a Simbody state of " + std::to_string(Y.size()));
         // one copy (Simbody's element access is a bounds-checked library call, ~3 % of a run)
         std::copy(y.data(), y.data() + Y.size(), Y.updContiguousScalarData());
         if (!m_spin.empty()) {
