@@ -343,6 +343,31 @@ TEST(MultibodyContact, DefaultSolverTakesFewerEvaluationsThanBogackiShampineOnTh
     EXPECT_NEAR(a4 / a3, 1.0, 2e-3);
 }
 
+// The solver a name selects: the empty name is the default (erk4), a reference-model implicit
+// name (bdf, sdirk, esdirk) falls back to it with a warning that names the choices, erk3 and the
+// others stay themselves. Seen failing with the fallback left at erk3.
+TEST(MultibodyContact, EmptyAndImplicitSolverNamesSelectTheDefault) {
+    MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
+    mb.setProgram(program(130));
+    for (const char* name : {"", "bdf", "sdirk", "esdirk", "erk4", "erk3", "rk-merson"}) {
+        SolverSettings s = defaultSimbodySolver();
+        s.name = name;
+        std::string warning;
+        auto integ = makeSimbodyIntegrator(mb, s, &warning);
+        const std::string n = name;
+        const bool implicitName = n == "bdf" || n == "sdirk" || n == "esdirk";
+        const std::string expected =
+            "simbody-" + (n.empty() || implicitName ? std::string("erk4") : n);
+        EXPECT_EQ(integ->name(), expected) << "'" << n << "'";
+        if (implicitName) {
+            EXPECT_NE(warning.find("uses erk4"), std::string::npos) << warning;
+            EXPECT_NE(warning.find("erk4 | erk3 | erk"), std::string::npos) << warning;
+        } else {
+            EXPECT_TRUE(warning.empty()) << "'" << n << "': " << warning;
+        }
+    }
+}
+
 // During a speed ramp the default solver carries each spin speed as beta = u - V(t)/r0, so its
 // derivative takes -dV/dt / r0: 2 s from the 60 m/s limit cycle
 // (tests/data/hunting-60mps-state.csv, flange contact) braking at 2 m/s per s, against Simbody's RK
