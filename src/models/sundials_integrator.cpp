@@ -253,22 +253,22 @@ class SundialsIntegrator : public TimeIntegrator {
                 flag |=
                     ERKStepSetTableNum(m_mem, m_kind == Kind::Erk3 ? ARKODE_BOGACKI_SHAMPINE_4_2_3
                                                                    : ARKODE_DORMAND_PRINCE_7_4_5);
-            // erk3's and erk4's outputs between steps: cubic Hermite interpolation from the step
-            // ends' states and derivatives (both at hand: first same as last; its error, O(h^4),
-            // is of the order of erk4's global error). erk keeps ARKODE's default
-            // (degree 4 for Dormand-Prince, one more evaluation per step with an output in it):
-            // with degree 3 its outputs move by up to ~1e-9 m, which is enough to change which
-            // 130 m/s cycle the bifurcation job's first orbit lands on (measured).
-            if (m_kind == Kind::Erk3 || m_kind == Kind::Erk4)
+            if (m_kind == Kind::Erk3 || m_kind == Kind::Erk4) {
+                // Their outputs between steps: cubic Hermite interpolation from the step ends'
+                // states and derivatives (both at hand: first same as last; its error, O(h^4), is
+                // of the order of erk4's global error). erk keeps ARKODE's default (degree 4 for
+                // Dormand-Prince, one more evaluation per step with an output in it): with degree
+                // 3 its outputs move by up to ~1e-9 m, which is enough to change which 130 m/s
+                // cycle the bifurcation job's first orbit lands on (measured).
                 flag |= ERKStepSetInterpolantDegree(m_mem, 3);
-            // erk3 and erk4 run at loose tolerances, where their step sits at the stability limit
-            // of the contact modes: ARKODE's explicit Gustafsson controller (for that regime)
-            // rejects fewer steps there than the default PID one (multibody model, 10 s at
-            // 130 m/s: erk3 2.0 k instead of 2.8 k rejected steps, 12 % fewer evaluations; erk4
-            // 28.4 k evaluations against 31.4 k (PI) to 64 k (the other controllers); amplitude
-            // alike).
-            if (m_kind == Kind::Erk3 || m_kind == Kind::Erk4)
+                // They run at loose tolerances, where their step sits at the stability limit of
+                // the contact modes: ARKODE's explicit Gustafsson controller (for that regime)
+                // rejects fewer steps there than the default PID one (multibody model, 10 s at
+                // 130 m/s: erk3 2.0 k instead of 2.8 k rejected steps, 12 % fewer evaluations;
+                // erk4 28.4 k evaluations against 31.4 k (PI) to 64 k (the other controllers);
+                // amplitude alike).
                 flag |= ERKStepSetAdaptivityMethod(m_mem, 3, 1, 0, nullptr);
+            }
             flag |= ERKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
             if (m_settings.maxStep_s > 0) flag |= ERKStepSetMaxStep(m_mem, m_settings.maxStep_s);
             flag |= ERKStepSetMaxErrTestFails(m_mem, 20);

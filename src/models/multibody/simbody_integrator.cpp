@@ -1,11 +1,11 @@
 // Integrators of the multibody model over the full Simbody state (the spin angles and the
 // track-frame coordinates included), behind the TimeIntegrator interface, and the "simbody"
 // model-factory hook:
-// - SUNDIALS' explicit Runge-Kutta solvers ("erk4", the default, "erk3" and "erk"), with Simbody as
-// the
-//   right-hand side: each evaluation sets the state, prescribes the track frames and realizes
-//   through Acceleration. Tolerances and error weights as for the reference model (positions atol,
-//   rates atol x rate_scale_per_s), each spin speed carried as its perturbation from rolling.
+// - SUNDIALS' explicit Runge-Kutta solvers ("erk4", the default, "erk3" and "erk"), with Simbody
+//   as the right-hand side: each evaluation sets the state, prescribes the track frames and
+//   realizes through Acceleration. Tolerances and error weights as for the reference model
+//   (positions atol, rates atol x rate_scale_per_s), each spin speed carried as its perturbation
+//   from rolling.
 // - Simbody's own integrators (RK Merson, RK3, RK2, semi-explicit Euler, CPodes).
 //
 // Outputs between internal steps: the SUNDIALS solvers' own dense output (cubic Hermite). Simbody's
@@ -231,7 +231,6 @@ class SundialsOnSimbody : public SimbodyStateIntegrator {
             m_integ = makeSundialsIntegrator(m_ode, m_settings);
         m_integ->initialize(t0, m_Y0);
         m_out = m_impl.state;
-        m_outPrescribed = true;
     }
 
     // The output state is set, not prescribed: its readers (the model's state, the spin angles,
@@ -240,13 +239,11 @@ class SundialsOnSimbody : public SimbodyStateIntegrator {
     const StateVector& advanceTo(double tOut) override {
         if (!m_integ) throw SolverError("simbody integrator: advanceTo() before initialize()");
         m_ode.unpackUnprescribed(tOut, m_integ->advanceTo(tOut), m_out);
-        m_outPrescribed = false;
         return output(m_out);
     }
 
     double energy() const override {
-        if (!m_outPrescribed) m_impl.system->prescribe(m_out);  // the track frames at its time
-        m_outPrescribed = true;
+        m_impl.system->prescribe(m_out);  // the track frames at the output time
         return SimbodyStateIntegrator::energy();
     }
 
@@ -262,8 +259,7 @@ class SundialsOnSimbody : public SimbodyStateIntegrator {
     SolverSettings m_settings;
     std::unique_ptr<TimeIntegrator> m_integ;
     StateVector m_Y0;
-    mutable SimTK::State m_out;  ///< the output state (set at each advanceTo)
-    mutable bool m_outPrescribed = false;
+    mutable SimTK::State m_out;  ///< the output state (set at each advanceTo; energy() prescribes)
 };
 
 class SimbodyIntegratorImpl : public SimbodyStateIntegrator {
