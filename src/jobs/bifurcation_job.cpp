@@ -191,28 +191,11 @@ BifurcationReport bifurcationDiagram(ModelSetup& m, const Scenario& s, const std
         y0[lat] += 1e-3;
     }
     const double settle = s.endTime_s > 0 ? s.endTime_s : 10.0;
-    // The start cycle seeds the shooting, and the branch's end near the fold depends on its last
-    // bits: where the scenario sets no atol, the reference model's explicit solver settles at the
-    // shooting flows' default (BDF's 1e-9 m) rather than at its own (erk: 1e-8). Measured on the
-    // report's bogie, straight track: with the start cycle at 1e-8 the branch ended at 53.20 m/s
-    // instead of 53.53 (README "Bifurcation diagram": the fold is the branch's end).
-    std::unique_ptr<TimeIntegrator> starter;
-    TimeIntegrator* startIntegrator = m.integrator.get();
-    if (m.kind == "reference" && std::isnan(m.solver.atol) &&
-        m.solver.absoluteTolerance() != defaultAbsoluteTolerance("bdf")) {
-        SolverSettings st = m.solver;
-        st.atol = defaultAbsoluteTolerance("bdf");
-        starter = makeSundialsIntegrator(*m.model, st);
-        startIntegrator = starter.get();
-    }
-    if (m.kind == "reference")
-        rep.json["start_cycle_atol"] =
-            starter ? defaultAbsoluteTolerance("bdf") : m.solver.absoluteTolerance();
     // The cycle a run at speed v settles on from y (findStartCycle with the job's settings).
     auto settleAt = [&](double v, const Eigen::VectorXd& y) {
         OperatingPoint at = base;
         at.speed_mps = v;
-        return findStartCycle(*m.model, *startIntegrator, at, y, settle, section, sectionValue,
+        return findStartCycle(*m.model, *m.integrator, at, y, settle, section, sectionValue,
                               detector.threshold_m);
     };
     say("settling on the hunting cycle at " + fmt("%.2f", from) + " m/s for " +

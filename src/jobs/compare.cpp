@@ -61,8 +61,7 @@ std::string describeInitial(const Scenario& s, const StateLayout& l) {
 
 std::string describeSolver(const ModelSetup& m) {
     std::string d = m.integrator->name() + ", rtol " + fmt("%g", m.solver.rtol);
-    if (m.integrator->hasAbsoluteTolerance())
-        d += ", atol " + fmt("%g", m.solver.absoluteTolerance());
+    if (m.integrator->hasAbsoluteTolerance()) d += ", atol " + fmt("%g", m.solver.atol);
     return d;
 }
 

@@ -38,7 +38,7 @@ const ModelKind& modelKind(const std::string& name) {
 nlohmann::json solverJson(const ModelSetup& m) {
     nlohmann::json j = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
     if (m.integrator->hasAbsoluteTolerance()) {
-        j["atol"] = m.solver.absoluteTolerance();
+        j["atol"] = m.solver.atol;
         j["rate_scale_per_s"] = m.solver.rateScale_per_s;  // atol of rates: atol x this
     } else {
         j["accuracy"] = "relative, Simbody Integrator::setAccuracy (no absolute tolerance)";

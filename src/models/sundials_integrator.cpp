@@ -182,11 +182,11 @@ class SundialsIntegrator : public TimeIntegrator {
         // per second
         m_atol = N_VNew_Serial(m_data.n, m_ctx);
         useOptimisedSerialOps(m_atol);
-        const double atol = m_settings.absoluteTolerance();
         for (int i = 0; i < m_data.n; ++i) {
             const std::string& u = model.layout()[i].unit;
             const bool perSecond = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0;
-            N_VGetArrayPointer(m_atol)[i] = atol * (perSecond ? m_settings.rateScale_per_s : 1.0);
+            N_VGetArrayPointer(m_atol)[i] =
+                m_settings.atol * (perSecond ? m_settings.rateScale_per_s : 1.0);
         }
         m_A = SUNDenseMatrix(m_data.n, m_data.n, m_ctx);
         m_LS = SUNLinSol_Dense(m_y, m_A, m_ctx);
@@ -475,14 +475,6 @@ class SundialsIntegrator : public TimeIntegrator {
 
 std::vector<std::string> sundialsIntegratorNames() {
     return {"sdirk", "esdirk", "bdf", "erk", "erk3", "erk4"};
-}
-
-double defaultAbsoluteTolerance(const std::string& solverName) {
-    return solverName.empty() || solverName == "erk" ? 1e-8 : 1e-9;
-}
-
-double SolverSettings::absoluteTolerance() const {
-    return std::isnan(atol) ? defaultAbsoluteTolerance(name) : atol;
 }
 
 bool isExplicitSundialsSolver(const std::string& name) {

@@ -176,7 +176,7 @@ TEST(Compare, ReportStatesUnitsInitialConditionSolversAndALinkThatResolves) {
     EXPECT_NE(md.find("simbody (cooperrider.urdf): simbody-erk4, rtol 1e-05, atol 1e-06"),
               std::string::npos)
         << md;
-    EXPECT_NE(md.find("rtol 1e-08, atol 1e-08"), std::string::npos) << md;
+    EXPECT_NE(md.find("rtol 1e-08, atol 1e-09"), std::string::npos) << md;
     const auto at = md.find("[docs/multibody-model.md](");
     ASSERT_NE(at, std::string::npos);
     const auto start = at + std::string("[docs/multibody-model.md](").size();

@@ -8,7 +8,6 @@
 #include "bogie/analysis/signal.h"
 #include "bogie/analysis/simulation.h"
 #include "bogie/common/errors.h"
-#include "bogie/jobs/model_registry.h"
 #include "bogie/jobs/stability_jobs.h"
 #include "bogie/models/reference_model.h"
 #include "bogie/scenario/scenario.h"
@@ -290,11 +289,11 @@ TEST(ReferenceModelDynamics, SdirkAndBdfAgreeOnHuntingRun) {
 }
 
 // The default solver, ARKODE's explicit Dormand-Prince 5(4) (erk), at the default tolerances
-// (rtol 1e-8, atol erk's default 1e-8, rates x 100 1/s) against CVODE BDF at rtol 1e-10, atol 1e-12
-// on the same 2 s on the 130 m/s limit cycle (reached by a 6 s run): the explicit solver's step is
-// held by the stability of the 230-280 Hz contact modes, and this checks that it follows the
-// vehicle's motion as accurately as the implicit one. Tolerance as above: 1e-3 of the 5 mm
-// amplitude, 5 um on q1 (measured 0.3 um).
+// (rtol 1e-8, atol 1e-9, rates x 100 1/s) against CVODE BDF at rtol 1e-10, atol 1e-12 on the same
+// 2 s on the 130 m/s limit cycle (reached by a 6 s run): the explicit solver's step is held by the
+// stability of the 230-280 Hz contact modes, and this checks that it follows the vehicle's motion
+// as accurately as the implicit one. Tolerance as above: 1e-3 of the 5 mm amplitude, 5 um on q1
+// (measured 0.3 um).
 TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
     const SolverSettings defaults;
     const double maxDiff =
@@ -303,12 +302,12 @@ TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
 }
 
 // The shipped scenarios' solver (straight.yaml: erk, ARKODE's Dormand-Prince 5(4), at rtol 1e-8,
-// atol erk's default 1e-8, rates x 100 1/s) on the README's main job (130 m/s, 10 s from q1 =
-// 1 mm), against the same method at rtol 1e-10, atol 1e-12: q1's amplitude over the last second
-// within 0.2 % and its frequency within 0.1 %, the aims of issue 14 (measured 5.0287 against
-// 5.0330 mm, 8.5e-4; 5.669 Hz both; at atol 1e-9, the default before, 5.0321 mm). The growth from 1
-// mm to the cycle amplifies integration error, so a setting that costs accuracy shows here (seen
-// failing with erk3 at rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %; 1e-4, 1e-5: 1.05 %).
+// atol 1e-9, rates x 100 1/s) on the README's main job (130 m/s, 10 s from q1 = 1 mm), against
+// the same method at rtol 1e-10, atol 1e-12: q1's amplitude over the last second within 0.2 % and
+// its frequency within 0.1 %, the aims of issue 14 (measured 5.0321 against 5.0330 mm; 5.669 Hz
+// both). The growth from 1 mm to the cycle amplifies integration error, so a setting that costs
+// accuracy shows here (seen failing with erk3 at rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %;
+// 1e-4, 1e-5: 1.05 %).
 TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJob) {
     const Scenario sc = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml");
     ASSERT_EQ(sc.model, "reference");
@@ -333,36 +332,6 @@ TEST(ReferenceModelDynamics, ShippedScenarioSolverMeetsTheAccuracyAimsOnTheMainJ
         << sc.solver.name << ": " << amplitude[0] << " m against " << amplitude[1] << " m";
     EXPECT_NEAR(frequency[0] / frequency[1], 1.0, 1e-3)
         << sc.solver.name << ": " << frequency[0] << " Hz against " << frequency[1] << " Hz";
-}
-
-// Where the scenario sets no atol, each solver takes its own default (time_integrator.h): the
-// bifurcation job's and the equilibrium settling's BDF (smoothFlowSolver, from the scenario's erk)
-// at 1e-9, not erk's 1e-8, at which BDF misses the accuracy aim on the README's main job (q1's
-// amplitude over the last second 5.0200 against 5.0330 mm, 2.6e-3, measured). Within 0.2 %
-// against the rtol 1e-10 run, as above (measured 5.0332 mm at 1e-9); seen failing with erk's
-// default atol inherited across the change of name.
-TEST(ReferenceModelDynamics, SmoothFlowSolverKeepsItsOwnDefaultToleranceOnTheMainJob) {
-    const Scenario sc = loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/straight.yaml");
-    ASSERT_TRUE(std::isnan(sc.solver.atol)) << "straight.yaml now sets atol: test a default";
-    const SolverSettings smooth = smoothFlowSolver("reference", sc.solver);
-    ASSERT_EQ(smooth.name, "bdf");
-    EXPECT_EQ(sc.solver.absoluteTolerance(), 1e-8);  // erk's default
-    ReferenceModel m(reportParams(), dytsi());
-    m.setProgram(straight(sc.speed_mps));
-    StateVector y0 = reportState();
-    y0[st::q1] = 1e-3;
-    double amplitude[2];
-    int k = 0;
-    for (const SolverSettings& s : {smooth, settingsOf({"erk", 1e-10, 1e-12})}) {
-        auto integ = makeSundialsIntegrator(m, s);
-        TrajectoryRecorder rec;
-        const SimulationResult r = runSimulation(m, *integ, 0.0, y0, 10.0, 1e-3, &rec);
-        ASSERT_FALSE(r.derailed) << r.derailmentMessage;
-        amplitude[k++] = halfRange(rec.t, rec.series(st::q1), 9.0, 10.0);
-    }
-    EXPECT_NEAR(amplitude[0] / amplitude[1], 1.0, 2e-3)
-        << "bdf at atol " << smooth.absoluteTolerance() << ": " << amplitude[0] << " m against "
-        << amplitude[1] << " m";
 }
 
 // The shipped scenario's solver follows the report's model (no contact damping) down a slow ramp

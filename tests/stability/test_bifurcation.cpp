@@ -258,9 +258,8 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
 // the solver of the job's time-domain runs, the scenario's (seen failing with erk3 at rtol 1e-6,
 // atol 1e-7 in straight.yaml: 53.56 m/s, 39 orbits), and even on the last bits of the contact
 // force (53.63 m/s, 40 orbits, before the Hertz semi-axis scale became sqrt(1 + dq/q0) instead
-// of the cube root of N/N0). The start cycle is therefore simulated at atol 1e-9 where the
-// scenario sets none, not at erk's default 1e-8 (seen failing with it: 53.20 m/s). Tolerance
-// 0.01 m/s: the fold is printed to 0.01 m/s. About 30 s on 2 threads.
+// of the cube root of N/N0). Tolerance 0.01 m/s: the fold is printed to 0.01 m/s. About 30 s on
+// 2 threads.
 TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     bogie::test::TempDir dir;
     const Scenario s = loadScenario(kStraight);

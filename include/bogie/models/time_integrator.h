@@ -8,7 +8,6 @@
 /// multibody model is integrated by the same explicit solvers over its full Simbody state
 /// (OdeSystem), or by Simbody's integrators behind the same interface.
 
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,9 +19,7 @@ namespace bogie {
 struct SolverSettings {
     std::string name;    ///< empty: the model's default
     double rtol = 1e-8;  ///< relative tolerance (report: 1e-8)
-    /// Absolute tolerance of positions [m, rad]; NaN (not set): the solver's default,
-    /// defaultAbsoluteTolerance(name). Read it through absoluteTolerance().
-    double atol = std::numeric_limits<double>::quiet_NaN();
+    double atol = 1e-9;  ///< absolute tolerance of positions [m, rad]
     /// Absolute tolerance of the states in units per second (rates, spin perturbations) as
     /// atol x rateScale_per_s: a rate error of atol w moves a position by atol within 1/w, so
     /// with w the highest angular frequency of the vehicle motions the analyses follow, both
@@ -38,17 +35,7 @@ struct SolverSettings {
     long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
     /// The scenario key these settings came from, for messages ("solver", "simbody_solver").
     std::string scenarioKey = "solver";
-    /// atol where set, else the default of the solver named (so a change of name, e.g. the
-    /// bifurcation job's erk -> bdf, takes that solver's default).
-    double absoluteTolerance() const;
 };
-
-/// The default absolute tolerance of positions of a SUNDIALS solver [m, rad] (rates: x
-/// rateScale_per_s). "erk" (also the empty name, its alias): 1e-8, where Dormand-Prince's step on
-/// the reference model is held by accuracy and the 130 m/s limit cycle's amplitude and frequency
-/// stay within 1.3e-5 / 1.1e-6 of the rtol 1e-10 run (bench_work_precision), 30 % fewer steps than
-/// at 1e-9; every other solver 1e-9 (BDF at 1e-8: the amplitude 2.6e-3 off, measured).
-double defaultAbsoluteTolerance(const std::string& solverName);
 
 /// The multibody model's default solver (`simbody_solver` unless the scenario says otherwise):
 /// erk4 at rtol 1e-5, atol 1e-6 m (rates x 100 1/s). Its step sits at the stability limit of the
