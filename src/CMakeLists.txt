@@ -30,7 +30,6 @@ target_link_libraries(bogie_common PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 bogie_library(bogie_contact
   rsgeo/rsgeo_table.cpp
   rsgeo/table_summary.cpp
-  wheel_rail/contact_law.cpp
   profiles/profile.cpp
   profiles/smoothing_spline.cpp
   profiles/s1002.cpp

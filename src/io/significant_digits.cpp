@@ -76,41 +76,46 @@ char* writeSignificantDigits(char* first, char* last, double x, int digits) {
         return std::to_chars(first, last, x, std::chars_format::general, digits).ptr;
     }
     // the 12 digits of N (leading zeros where digits < 12), two at a time from a table, the six
-    // low and the six high in 32-bit arithmetic with independent divisions
-    char all[12];
+    // low and the six high in 32-bit arithmetic with independent divisions; 16 more bytes of
+    // room so that the digit runs below are copied 16 bytes at a time (the output has 32)
+    char all[12 + 16];
     const auto high = static_cast<std::uint32_t>(N / 1000000);
     const auto low = static_cast<std::uint32_t>(N % 1000000);
     writePairs(all, high);
     writePairs(all + 6, low);
+    std::memset(all + 12, '0', 16);
     const char* d = all + 12 - digits;
     int n = digits;  // significant digits kept: %g drops trailing zeros
     while (n > 1 && d[n - 1] == '0') --n;
     char* p = first;
-    if (std::signbit(x)) *p++ = '-';
+    *p = '-';
+    p += std::signbit(x) ? 1 : 0;
     if (e10 < -4 || e10 >= digits) {  // scientific: d.ddde+XX
-        *p++ = d[0];
-        if (n > 1) {
-            *p++ = '.';
-            for (int i = 1; i < n; ++i) *p++ = d[i];
-        }
-        *p++ = 'e';
+        p[0] = d[0];
+        p[1] = '.';
+        std::memcpy(p + 2, d + 1, 16);  // n - 1 <= 11 digits, the rest overwritten or unused
+        p += n > 1 ? n + 1 : 1;
         int e = e10;
+        *p++ = 'e';
         *p++ = e < 0 ? '-' : '+';
         if (e < 0) e = -e;
         if (e >= 100) *p++ = static_cast<char>('0' + e / 100);
         *p++ = static_cast<char>('0' + e / 10 % 10);
         *p++ = static_cast<char>('0' + e % 10);
-    } else if (e10 >= 0) {  // ddd.ddd
-        for (int i = 0; i <= e10; ++i) *p++ = d[i];
+    } else if (e10 >= 0) {      // ddd.ddd
+        std::memcpy(p, d, 16);  // the e10 + 1 digits before the point (<= 12)
+        p += e10 + 1;
         if (n > e10 + 1) {
-            *p++ = '.';
-            for (int i = e10 + 1; i < n; ++i) *p++ = d[i];
+            *p = '.';
+            std::memcpy(p + 1, d + e10 + 1, 16);
+            p += 1 + (n - e10 - 1);
         }
-    } else {  // 0.000ddd
-        *p++ = '0';
-        *p++ = '.';
-        for (int i = 0; i < -e10 - 1; ++i) *p++ = '0';
-        for (int i = 0; i < n; ++i) *p++ = d[i];
+    } else {  // 0.000ddd (e10 in [-4, -1])
+        static constexpr char kZeros[8] = {'0', '.', '0', '0', '0', '0', '0', '0'};
+        std::memcpy(p, kZeros, 8);
+        p += 1 - e10;
+        std::memcpy(p, d, 16);
+        p += n;
     }
     return p;
 }
