@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "bogie/common/errors.h"
@@ -471,10 +473,18 @@ class SundialsIntegrator : public TimeIntegrator {
     sunrealtype m_unusedParameter[1] = {0.0};
 };
 
+// Each solver name with its kind, the default first (the one list: names, messages, lookup).
+constexpr std::pair<const char*, SundialsIntegrator::Kind> kSolverKinds[] = {
+    {"erk", SundialsIntegrator::Kind::Erk},     {"erk3", SundialsIntegrator::Kind::Erk3},
+    {"erk4", SundialsIntegrator::Kind::Erk4},   {"bdf", SundialsIntegrator::Kind::Bdf},
+    {"sdirk", SundialsIntegrator::Kind::Sdirk}, {"esdirk", SundialsIntegrator::Kind::Esdirk}};
+
 }  // namespace
 
 std::vector<std::string> sundialsIntegratorNames() {
-    return {"sdirk", "esdirk", "bdf", "erk", "erk3", "erk4"};
+    std::vector<std::string> names;
+    for (const auto& k : kSolverKinds) names.emplace_back(k.first);
+    return names;
 }
 
 bool isExplicitSundialsSolver(const std::string& name) {
@@ -491,17 +501,17 @@ namespace {
 std::unique_ptr<TimeIntegrator> makeSundials(std::unique_ptr<OdeSystem> owned, OdeSystem& system,
                                              const SolverSettings& settings,
                                              const std::string& whose) {
-    using K = SundialsIntegrator::Kind;
     const std::string n = settings.name.empty() ? "erk" : settings.name;
-    const K kind = n == "sdirk"    ? K::Sdirk
-                   : n == "esdirk" ? K::Esdirk
-                   : n == "bdf"    ? K::Bdf
-                   : n == "erk"    ? K::Erk
-                   : n == "erk3"   ? K::Erk3
-                   : n == "erk4"
-                       ? K::Erk4
-                       : throw InputError("solver.name '" + n + "' is not a solver of " + whose +
-                                          " (known: erk, erk3, erk4, bdf, sdirk, esdirk)");
+    const auto* found = std::find_if(std::begin(kSolverKinds), std::end(kSolverKinds),
+                                     [&](const auto& k) { return n == k.first; });
+    if (found == std::end(kSolverKinds)) {
+        std::string known;
+        for (const std::string& name : sundialsIntegratorNames())
+            known += (known.empty() ? "" : ", ") + name;
+        throw InputError("solver.name '" + n + "' is not a solver of " + whose +
+                         " (known: " + known + ")");
+    }
+    const SundialsIntegrator::Kind kind = found->second;
     return std::make_unique<SundialsIntegrator>(std::move(owned), system, settings, kind);
 }
 
