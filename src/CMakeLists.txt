@@ -52,6 +52,7 @@ bogie_library(bogie_models
   models/reference/reference_model.cpp
   models/dense_solver_ops.cpp
   models/serial_vector_ops.cpp
+  models/stability_step.cpp
   models/sundials_integrator.cpp)
 target_link_libraries(bogie_models PUBLIC bogie_contact bogie_track
   PRIVATE SUNDIALS::arkode_static SUNDIALS::cvodes_static SUNDIALS::nvecserial_static

@@ -129,6 +129,8 @@ void ResultWriter::finish(const SimulationResult& result, const nlohmann::json& 
     j["rhs_evaluations"] = result.stats.rhsEvaluations;
     j["jacobian_evaluations"] = result.stats.jacobianEvaluations;
     j["error_test_failures"] = result.stats.errorTestFailures;
+    // the explicit solvers' step cap at the stability limit of the linearized start (0: none)
+    j["stability_step_cap_s"] = result.stats.stabilityStepCap_s;
     j["derailed"] = result.derailed;
     j["solver_failed"] = result.solverFailed;
     if (result.solverFailed) j["solver_message"] = result.solverMessage;

@@ -39,7 +39,8 @@ nlohmann::json solverJson(const ModelSetup& m) {
     nlohmann::json j = {{"name", m.integrator->name()}, {"rtol", m.solver.rtol}};
     if (m.integrator->hasAbsoluteTolerance()) {
         j["atol"] = m.solver.atol;
-        j["rate_scale_per_s"] = m.solver.rateScale_per_s;  // atol of rates: atol x this
+        j["rate_scale_per_s"] = m.solver.rateScale_per_s;     // atol of rates: atol x this
+        j["stability_step_cap"] = m.solver.stabilityStepCap;  // erk3, erk4
     } else {
         j["accuracy"] = "relative, Simbody Integrator::setAccuracy (no absolute tolerance)";
     }

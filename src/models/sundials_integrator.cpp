@@ -10,6 +10,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +25,7 @@
 #include "classic_rk4_table.h"
 #include "dense_solver_ops.h"
 #include "serial_vector_ops.h"
+#include "stability_step.h"
 
 namespace bogie {
 
@@ -272,7 +274,20 @@ class SundialsIntegrator : public TimeIntegrator {
                 flag |= ERKStepSetAdaptivityMethod(m_mem, 3, 1, 0, nullptr);
             }
             flag |= ERKStepSetMaxNumSteps(m_mem, m_settings.maxSteps);
-            if (m_settings.maxStep_s > 0) flag |= ERKStepSetMaxStep(m_mem, m_settings.maxStep_s);
+            double maxStep = m_settings.maxStep_s;
+            m_stabilityStep_s = 0;
+            if ((m_kind == Kind::Erk3 || m_kind == Kind::Erk4) && m_settings.stabilityStepCap) {
+                // These two run where their step sits at the stability limit of the fastest
+                // modes: the step is capped at that limit on the system linearized at the start
+                // (stability_step.h); the error control still shortens it where it must.
+                m_stabilityStep_s = kStabilityStepFraction * stabilityStep(t0, y0);
+                if (m_stabilityStep_s > 0 && std::isfinite(m_stabilityStep_s))
+                    maxStep =
+                        maxStep > 0 ? std::min(maxStep, m_stabilityStep_s) : m_stabilityStep_s;
+                else
+                    m_stabilityStep_s = 0;
+            }
+            if (maxStep > 0) flag |= ERKStepSetMaxStep(m_mem, maxStep);
             flag |= ERKStepSetMaxErrTestFails(m_mem, 20);
             flag |= ERKStepSetErrHandlerFn(m_mem, errorHandler, &m_data);
         } else {
@@ -374,8 +389,44 @@ class SundialsIntegrator : public TimeIntegrator {
         return m_out;
     }
 
+    // The stability limit [s] of this explicit method on the ODE linearized at (t0, y0) (0 where
+    // the Jacobian cannot be formed, e.g. a start off the contact table: no cap).
+    double stabilityStep(double t0, const StateVector& y0) {
+        ARKodeButcherTable B = m_kind == Kind::Erk4
+                                   ? makeClassicRk4Table()
+                                   : ARKodeButcherTable_LoadERK(ARKODE_BOGACKI_SHAMPINE_4_2_3);
+        if (!B) return 0;
+        const int s = B->stages;
+        std::vector<double> A(static_cast<std::size_t>(s * s)), b(static_cast<std::size_t>(s));
+        for (int i = 0; i < s; ++i) {
+            b[static_cast<std::size_t>(i)] = B->b[i];
+            for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(i * s + j)] = B->A[i][j];
+        }
+        ARKodeButcherTable_Free(B);
+        Eigen::VectorXd floor(m_data.n);
+        for (int i = 0; i < m_data.n; ++i) {
+            const std::string& u = m_data.model->layout()[i].unit;
+            floor[i] = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0 ? 0.1 : 1e-3;
+        }
+        try {
+            const Eigen::MatrixXd J = differenceJacobian(
+                [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
+                    ++m_data.rhsCount;  // counted with the run's evaluations
+                    m_data.model->rhs(t, y, f);
+                },
+                t0, y0, floor);
+            if (!J.allFinite()) return 0;
+            const Eigen::EigenSolver<Eigen::MatrixXd> es(J, false);
+            if (es.info() != Eigen::Success) return 0;
+            return stabilityStepLimit(s, A.data(), b.data(), es.eigenvalues());
+        } catch (const std::exception&) {
+            return 0;
+        }
+    }
+
     IntegratorStats stats() const override {
         IntegratorStats s;
+        s.stabilityStepCap_s = m_stabilityStep_s;
         long v = 0;
         if (m_kind == Kind::Bdf) {
             CVodeGetNumSteps(m_mem, &v);
@@ -459,7 +510,13 @@ class SundialsIntegrator : public TimeIntegrator {
     Kind m_kind;
     SUNContext m_ctx = nullptr;
     N_Vector m_y = nullptr;
-    N_Vector m_atol = nullptr;  ///< absolute tolerance per state
+    N_Vector m_atol = nullptr;     ///< absolute tolerance per state
+    double m_stabilityStep_s = 0;  ///< the step cap from the stability limit (0: none)
+    /// The cap as a fraction of the limit: measured on the report's bogie (multibody model, erk4,
+    /// 10 s at 130 m/s, limit 1.69 ms), caps of 0.83 to 1.06 of the limit (max_step_s 1.40 to
+    /// 1.80 ms) gave 28.8 k to 26.0 k evaluations, the fewest (25.6 k) at 0.98 to 1.01; without a
+    /// cap 28.4 k, 747 rejected steps.
+    static constexpr double kStabilityStepFraction = 1.0;
     SUNMatrix m_A = nullptr;
     SUNLinearSolver m_LS = nullptr;
     void* m_mem = nullptr;

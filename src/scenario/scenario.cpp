@@ -49,6 +49,13 @@ struct Ctx {
         if (!n.IsScalar()) fail(n, key, "must be a string");
         return n.as<std::string>();
     }
+    bool flag(const YAML::Node& n, const std::string& key) const {
+        if (!n.IsScalar()) fail(n, key, "must be true or false");
+        bool v = false;
+        if (!YAML::convert<bool>::decode(n, v))
+            fail(n, key, "must be true or false, got '" + n.as<std::string>() + "'");
+        return v;
+    }
     void onlyKeys(const YAML::Node& map, const std::string& where,
                   const std::set<std::string>& allowed) const {
         if (!map.IsMap()) fail(map, where, "must be a mapping (key: value)");
@@ -502,7 +509,8 @@ Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::s
     }
     auto readSolver = [&](const YAML::Node& solver, const std::string& key, SolverSettings& out) {
         c.onlyKeys(solver, key,
-                   {"name", "rtol", "atol", "rate_scale_per_s", "max_step_s", "max_steps"});
+                   {"name", "rtol", "atol", "rate_scale_per_s", "max_step_s", "max_steps",
+                    "stability_step_cap"});
         if (solver["name"]) out.name = c.text(solver["name"], key + ".name");
         if (solver["rtol"]) {
             out.rtol = c.number(solver["rtol"], key + ".rtol");
@@ -528,6 +536,9 @@ Scenario loadScenarioUnchecked(const std::string& path, const std::vector<std::s
             if (!(out.maxStep_s > 0))
                 c.fail(solver["max_step_s"], key + ".max_step_s", "must be positive (s)");
         }
+        if (solver["stability_step_cap"])
+            out.stabilityStepCap =
+                c.flag(solver["stability_step_cap"], key + ".stability_step_cap");
         if (solver["max_steps"]) {
             const double m = c.number(solver["max_steps"], key + ".max_steps");
             if (!(m >= 1)) c.fail(solver["max_steps"], key + ".max_steps", "must be >= 1");

@@ -4,15 +4,19 @@
 // step is h) each step multiplies the oscillator's state by the method's stability polynomial
 // R(i h w), and the global error after a fixed time falls as h^p for a method of order p.
 
+#include <arkode/arkode_erkstep.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "bogie/models/state_layout.h"
 #include "bogie/models/time_integrator.h"
 #include "models/classic_rk4_table.h"
+#include "models/stability_step.h"
 
 namespace {
 
@@ -48,6 +52,7 @@ StateVector fixedSteps(const std::string& solver, double w, double h, double T,
     s.atol = 1e3;
     s.rateScale_per_s = 1;
     s.maxStep_s = h;
+    s.stabilityStepCap = false;  // every step h, also beyond the stability limit
     auto integ = bogie::makeSundialsIntegrator(osc, s);
     StateVector y0(2);
     y0 << 1.0, 0.0;
@@ -140,4 +145,72 @@ TEST(ExplicitSolvers, StabilityIntervalsOnTheImaginaryAxisAreRungeKuttas) {
         EXPECT_GE(extra, 1) << c.solver;
         EXPECT_LE(extra, 3) << c.solver;
     }
+}
+
+// The stability limit the step cap uses (stability_step.h), against closed forms: classic
+// Runge-Kutta 4 is stable on the imaginary axis up to |h lambda| = 2 sqrt 2 = 2.8284 and on the
+// negative real axis up to 2.7853 (R(-x) = 1: the real root of x^3 - 4 x^2 + 12 x - 24 = 0);
+// Bogacki-Shampine 3(2) up to sqrt 3 = 1.7321 and 2.5127 (R(-x) = -1: x^3 - 3 x^2 + 6 x - 12 =
+// 0). The limit is the smallest over the fast eigenvalues (a slow one, below a tenth of the
+// largest, is left out: here a growing mode of +0.5 1/s). Tolerance 0.2 %: the search's resolution
+// is 0.1 %. Seen failing with the largest limit over the eigenvalues taken instead of the smallest,
+// and with A read transposed in R(z) (no limit at all: the transposed table is strictly upper
+// triangular).
+TEST(ExplicitSolvers, StabilityStepLimitIsTheMethodsIntervalOverTheFastestEigenvalue) {
+    ARKodeButcherTable rk4 = bogie::makeClassicRk4Table();
+    ARKodeButcherTable bs3 = ARKodeButcherTable_LoadERK(ARKODE_BOGACKI_SHAMPINE_4_2_3);
+    ASSERT_NE(rk4, nullptr);
+    ASSERT_NE(bs3, nullptr);
+    auto limit = [](ARKodeButcherTable B, const Eigen::VectorXcd& l) {
+        const int s = B->stages;
+        std::vector<double> A(static_cast<std::size_t>(s * s)), b(static_cast<std::size_t>(s));
+        for (int i = 0; i < s; ++i) {
+            b[static_cast<std::size_t>(i)] = B->b[i];
+            for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(i * s + j)] = B->A[i][j];
+        }
+        return bogie::stabilityStepLimit(s, A.data(), b.data(), l);
+    };
+    const double w = 1700;  // 1/s
+    Eigen::VectorXcd imag(3), real(2);
+    imag << std::complex<double>(0, w), std::complex<double>(0, -w), std::complex<double>(0.5, 0);
+    real << std::complex<double>(-w, 0), std::complex<double>(0.5, 0);
+    EXPECT_NEAR(limit(rk4, imag) * w / (2 * std::sqrt(2.0)), 1.0, 2e-3);
+    EXPECT_NEAR(limit(rk4, real) * w / 2.78529356, 1.0, 2e-3);
+    EXPECT_NEAR(limit(bs3, imag) * w / std::sqrt(3.0), 1.0, 2e-3);
+    EXPECT_NEAR(limit(bs3, real) * w / 2.51274532, 1.0, 2e-3);
+    // the smaller of two fast modes binds: RK4 on -w (2.785 / w) and on 1.2 i w (2.828 / 1.2 w)
+    Eigen::VectorXcd both(2);
+    both << std::complex<double>(-w, 0), std::complex<double>(0, 1.2 * w);
+    EXPECT_NEAR(limit(rk4, both) * 1.2 * w / (2 * std::sqrt(2.0)), 1.0, 2e-3);
+    ARKodeButcherTable_Free(rk4);
+    ARKodeButcherTable_Free(bs3);
+}
+
+// The cap on the oscillator (x'' = -w^2 x, w = 1700 rad/s) at loose tolerances: without it the
+// error control lets the step grow past erk4's stability limit 2 sqrt 2 / w = 1.664 ms and
+// rejects steps when the mode grows; with it no step exceeds the limit (the cap is reported,
+// 1.664 ms within 0.2 %) and the energy does not grow (|R| <= 1 on the imaginary axis up to the
+// limit). The cap's Jacobian takes n + 1 = 3 evaluations, counted with the run's. Seen failing
+// with the cap's fraction set to 1.1 (a cap of 1.83 ms; the energy still decays: ARKODE's error
+// control then rejects the steps that grow).
+TEST(ExplicitSolvers, StepCapHoldsTheStepAtTheStabilityLimit) {
+    const double w = 1700;
+    Oscillator osc(w);
+    bogie::SolverSettings s;
+    s.name = "erk4";
+    s.rtol = 1e-2;
+    s.atol = 1e-2;
+    s.rateScale_per_s = 1;
+    auto integ = bogie::makeSundialsIntegrator(osc, s);
+    StateVector y0(2);
+    y0 << 1e-3, 0.0;
+    integ->initialize(0.0, y0);
+    const StateVector y = integ->advanceTo(2.0);
+    const bogie::IntegratorStats st = integ->stats();
+    std::printf("erk4 with the cap: %ld steps, %ld evaluations, cap %.4f ms, energy ratio %.3g\n",
+                st.steps, st.rhsEvaluations, st.stabilityStepCap_s * 1e3,
+                energyRatio(y, w) / energyRatio(y0, w));
+    EXPECT_NEAR(st.stabilityStepCap_s * w / (2 * std::sqrt(2.0)), 1.0, 2e-3);
+    EXPECT_GE(st.steps, static_cast<long>(2.0 / st.stabilityStepCap_s));
+    EXPECT_LE(energyRatio(y, w) / energyRatio(y0, w), 1.0);
 }

@@ -31,7 +31,15 @@ struct SolverSettings {
     /// unchanged. SUNDIALS solvers only (the multibody model's erk4, erk3 and erk too); Simbody's
     /// own integrators weigh their states themselves.
     double rateScale_per_s = 100;
-    double maxStep_s = 0;     ///< 0: no limit
+    double maxStep_s = 0;  ///< 0: no limit
+    /// erk3 and erk4: cap the step at the method's stability limit on the system linearized at
+    /// the start (the largest h with |R(h lambda)| <= max(1, |exp(h lambda)|) for the Jacobian's
+    /// eigenvalues lambda; stability_step.h). These two run where their step sits at that limit
+    /// (the wheelset contact modes); without the cap the error test finds it by rejected steps.
+    /// Measured on the report's bogie, multibody model, 10 s at 130 m/s: 25.6 k evaluations
+    /// instead of 28.4 k (84 rejected steps instead of 747), amplitude and frequency within
+    /// 2e-4 of the tight run. Scenario key `stability_step_cap` (default true).
+    bool stabilityStepCap = true;
     long maxSteps = 5000000;  ///< per output interval (SUNDIALS counts steps per call)
     /// The scenario key these settings came from, for messages ("solver", "simbody_solver").
     std::string scenarioKey = "solver";
@@ -58,6 +66,9 @@ struct IntegratorStats {
     long jacobianEvaluations = 0;
     long errorTestFailures = 0;
     long nonlinearFailures = 0;
+    /// The explicit solvers' step cap from the stability limit of the system linearized at the
+    /// start [s] (erk3, erk4; 0: none).
+    double stabilityStepCap_s = 0;
 };
 
 class TimeIntegrator {
