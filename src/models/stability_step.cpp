@@ -9,31 +9,29 @@
 
 namespace bogie {
 
-std::complex<double> stabilityFunction(int stages, const double* A, const double* b,
-                                       std::complex<double> z) {
+std::complex<double> stabilityFunction(ARKodeButcherTable B, std::complex<double> z) {
     // k = (I - z A)^-1 1 by forward substitution (A strictly lower), R = 1 + z b^T k
-    std::vector<std::complex<double>> k(static_cast<std::size_t>(stages));
+    std::vector<std::complex<double>> k(static_cast<std::size_t>(B->stages));
     std::complex<double> sum = 0.0;
-    for (int i = 0; i < stages; ++i) {
+    for (int i = 0; i < B->stages; ++i) {
         std::complex<double> ki = 1.0;
-        for (int j = 0; j < i; ++j) ki += z * A[i * stages + j] * k[static_cast<std::size_t>(j)];
+        for (int j = 0; j < i; ++j) ki += z * B->A[i][j] * k[static_cast<std::size_t>(j)];
         k[static_cast<std::size_t>(i)] = ki;
-        sum += b[i] * ki;
+        sum += B->b[i] * ki;
     }
     return 1.0 + z * sum;
 }
 
 namespace {
 
-bool stableAt(int stages, const double* A, const double* b, std::complex<double> z) {
+bool stableAt(ARKodeButcherTable B, std::complex<double> z) {
     const double bound = std::max(1.0, std::exp(z.real()));
-    return std::abs(stabilityFunction(stages, A, b, z)) <= bound * (1 + 1e-6);
+    return std::abs(stabilityFunction(B, z)) <= bound * (1 + 1e-6);
 }
 
 }  // namespace
 
-double stabilityStepLimit(int stages, const double* A, const double* b,
-                          const Eigen::VectorXcd& eigenvalues) {
+double stabilityStepLimit(ARKodeButcherTable B, const Eigen::VectorXcd& eigenvalues) {
     double largest = 0;
     for (const auto& l : eigenvalues) largest = std::max(largest, std::abs(l));
     if (!(largest > 0) || !std::isfinite(largest)) return std::numeric_limits<double>::infinity();
@@ -47,7 +45,7 @@ double stabilityStepLimit(int stages, const double* A, const double* b,
         double lo = 0, hi = 0;
         bool found = false;
         for (double r = 1e-3; r < 50; r += 1e-3) {
-            if (!stableAt(stages, A, b, r * dir)) {
+            if (!stableAt(B, r * dir)) {
                 hi = r;
                 found = true;
                 break;
@@ -57,7 +55,7 @@ double stabilityStepLimit(int stages, const double* A, const double* b,
         if (!found || lo == 0) continue;  // stable far out, or not even at the first step
         while (hi - lo > 1e-3 * lo) {
             const double mid = 0.5 * (lo + hi);
-            (stableAt(stages, A, b, mid * dir) ? lo : hi) = mid;
+            (stableAt(B, mid * dir) ? lo : hi) = mid;
         }
         limit = std::min(limit, lo / m);
     }

@@ -10,21 +10,25 @@
 // steps without a cap). Internal to src/models (sundials_integrator.cpp) and its tests.
 #pragma once
 
+// <cstdio> first: arkode_butcher.h uses FILE without including it
+// clang-format off
+#include <cstdio>
+#include <arkode/arkode_butcher.h>
+// clang-format on
+
 #include <Eigen/Core>
 #include <complex>
 #include <functional>
 
 namespace bogie {
 
-/// R(z) of the explicit table (A row-major s x s, strictly lower; b of s entries).
-std::complex<double> stabilityFunction(int stages, const double* A, const double* b,
-                                       std::complex<double> z);
+/// R(z) of an explicit table (A strictly lower triangular).
+std::complex<double> stabilityFunction(ARKodeButcherTable B, std::complex<double> z);
 
 /// The largest h [s] with |R(h lambda)| <= max(1, |exp(h lambda)|) (1 + 1e-6) for every h' <= h
 /// and every eigenvalue lambda [1/s] of magnitude at least a tenth of the largest (the slow ones
 /// do not bind first), to 0.1 % of h; infinity when there is no eigenvalue of nonzero magnitude.
-double stabilityStepLimit(int stages, const double* A, const double* b,
-                          const Eigen::VectorXcd& eigenvalues);
+double stabilityStepLimit(ARKodeButcherTable B, const Eigen::VectorXcd& eigenvalues);
 
 /// The Jacobian d f / d y at (t, y) by forward differences, column j stepped by
 /// 1e-8 max(|y_j|, floor_j) (floor_j in the units of y_j); f(t, y, ydot).

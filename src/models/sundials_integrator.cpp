@@ -43,6 +43,11 @@ ARKodeButcherTable makeClassicRk4Table() {
 
 namespace {
 
+// A state in units per second (a rate, a spin perturbation): its unit ends in "/s".
+bool isPerSecond(const std::string& unit) {
+    return unit.size() > 2 && unit.compare(unit.size() - 2, 2, "/s") == 0;
+}
+
 // erk4's table (classic_rk4_table.h) into the solver; returns ERKStepSetTable's flag.
 int setClassicRk4Table(void* mem) {
     ARKodeButcherTable B = makeClassicRk4Table();
@@ -188,7 +193,7 @@ class SundialsIntegrator : public TimeIntegrator {
         useOptimisedSerialOps(m_atol);
         for (int i = 0; i < m_data.n; ++i) {
             const std::string& u = model.layout()[i].unit;
-            const bool perSecond = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0;
+            const bool perSecond = isPerSecond(u);
             N_VGetArrayPointer(m_atol)[i] =
                 m_settings.atol * (perSecond ? m_settings.rateScale_per_s : 1.0);
         }
@@ -392,22 +397,11 @@ class SundialsIntegrator : public TimeIntegrator {
     // The stability limit [s] of this explicit method on the ODE linearized at (t0, y0) (0 where
     // the Jacobian cannot be formed, e.g. a start off the contact table: no cap).
     double stabilityStep(double t0, const StateVector& y0) {
-        ARKodeButcherTable B = m_kind == Kind::Erk4
-                                   ? makeClassicRk4Table()
-                                   : ARKodeButcherTable_LoadERK(ARKODE_BOGACKI_SHAMPINE_4_2_3);
-        if (!B) return 0;
-        const int s = B->stages;
-        std::vector<double> A(static_cast<std::size_t>(s * s)), b(static_cast<std::size_t>(s));
-        for (int i = 0; i < s; ++i) {
-            b[static_cast<std::size_t>(i)] = B->b[i];
-            for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(i * s + j)] = B->A[i][j];
-        }
-        ARKodeButcherTable_Free(B);
+        ARKodeButcherTable B = nullptr;  // the table the solver runs (ERKStep owns it)
+        if (ERKStepGetCurrentButcherTable(m_mem, &B) != ARK_SUCCESS || !B) return 0;
         Eigen::VectorXd floor(m_data.n);
-        for (int i = 0; i < m_data.n; ++i) {
-            const std::string& u = m_data.model->layout()[i].unit;
-            floor[i] = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0 ? 0.1 : 1e-3;
-        }
+        for (int i = 0; i < m_data.n; ++i)
+            floor[i] = isPerSecond(m_data.model->layout()[i].unit) ? 0.1 : 1e-3;
         try {
             const Eigen::MatrixXd J = differenceJacobian(
                 [this](double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
@@ -418,7 +412,7 @@ class SundialsIntegrator : public TimeIntegrator {
             if (!J.allFinite()) return 0;
             const Eigen::EigenSolver<Eigen::MatrixXd> es(J, false);
             if (es.info() != Eigen::Success) return 0;
-            return stabilityStepLimit(s, A.data(), b.data(), es.eigenvalues());
+            return stabilityStepLimit(B, es.eigenvalues());
         } catch (const std::exception&) {
             return 0;
         }

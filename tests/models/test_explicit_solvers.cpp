@@ -162,13 +162,7 @@ TEST(ExplicitSolvers, StabilityStepLimitIsTheMethodsIntervalOverTheFastestEigenv
     ASSERT_NE(rk4, nullptr);
     ASSERT_NE(bs3, nullptr);
     auto limit = [](ARKodeButcherTable B, const Eigen::VectorXcd& l) {
-        const int s = B->stages;
-        std::vector<double> A(static_cast<std::size_t>(s * s)), b(static_cast<std::size_t>(s));
-        for (int i = 0; i < s; ++i) {
-            b[static_cast<std::size_t>(i)] = B->b[i];
-            for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(i * s + j)] = B->A[i][j];
-        }
-        return bogie::stabilityStepLimit(s, A.data(), b.data(), l);
+        return bogie::stabilityStepLimit(B, l);
     };
     const double w = 1700;  // 1/s
     Eigen::VectorXcd imag(3), real(2);
