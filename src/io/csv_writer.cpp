@@ -68,13 +68,18 @@ void CsvWriter::addRow(const std::vector<std::string>& text, const std::vector<d
         if (i) m_buffer += ',';
         appendText(text[i]);
     }
-    char buf[40];
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        if (i == 0 && !text.empty()) m_buffer += ',';
-        // the same characters as %.<digits>g (std::to_chars), faster (significant_digits.h)
-        const char* end = writeSignificantDigits(buf, buf + sizeof buf, values[i], m_digits);
-        if (i) m_buffer += ',';
-        m_buffer.append(buf, static_cast<std::size_t>(end - buf));
+    // the numbers with their commas into one scratch row, then one append: the same characters
+    // as %.<digits>g (std::to_chars), faster (significant_digits.h)
+    if (!values.empty()) {
+        m_scratch.resize(values.size() * kMaxNumberChars);
+        char* const begin = m_scratch.data();
+        char* p = begin;
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            *p = ',';
+            p += i || !text.empty() ? 1 : 0;
+            p = writeSignificantDigits(p, p + kMaxNumberChars - 1, values[i], m_digits);
+        }
+        m_buffer.append(begin, static_cast<std::size_t>(p - begin));
     }
     for (std::size_t i = 0; i < trailing.size(); ++i) {
         if (i || !text.empty() || !values.empty()) m_buffer += ',';

@@ -186,11 +186,41 @@ sunbooleantype inverseTest(N_Vector x, N_Vector z) {
 // fused operation (Debian's vectors: fused operations off): z = c_0 X_0, then z += c_i X_i term
 // by term (N_VLinearSum(c_i, X_i, 1, z, z), an axpy). NVECTOR_SERIAL's own fused version differs
 // for two terms with c_0 = +-c_1 (it takes N_VLinearSum's c (x +- y) cases); this one keeps what
-// the solvers computed before.
+// the solvers computed before. Computed in one pass, four elements side by side: element k's
+// terms in that order, z_k = ((c_0 x_0k + c_1 x_1k) + c_2 x_2k) + ..., the same operations as the
+// term-by-term passes (their c = +-1 cases, copy, negation, y + x and y - x, give the same bits
+// as c x and y + c x), z written once instead of once per term (twice as fast for ARKODE's
+// stages). z may be one of the X: element k of every X is read before z_k is written.
 int linearCombination(int nvec, double* c, N_Vector* X, N_Vector z) {
     if (nvec < 1) return -1;
-    scale(c[0], X[0], z);
-    for (int i = 1; i < nvec; ++i) axpy(c[i], X[i], z);
+    if (nvec == 1) {
+        scale(c[0], X[0], z);
+        return 0;
+    }
+    constexpr int kMaxTerms = 16;  // ARKODE's explicit tables have at most 13 stages
+    if (nvec > kMaxTerms) {
+        scale(c[0], X[0], z);
+        for (int i = 1; i < nvec; ++i) axpy(c[i], X[i], z);
+        return 0;
+    }
+    const double* x[kMaxTerms];
+    for (int i = 0; i < nvec; ++i) x[i] = data(X[i]);
+    const Index n = length(z);
+    double* zd = data(z);
+    constexpr Index kBlock = 4;  // elements summed side by side (two SSE2 registers; 8 spill)
+    Index k = 0;
+    for (; k + kBlock <= n; k += kBlock) {
+        double s[kBlock];
+        for (Index e = 0; e < kBlock; ++e) s[e] = c[0] * x[0][k + e];
+        for (int i = 1; i < nvec; ++i)
+            for (Index e = 0; e < kBlock; ++e) s[e] += c[i] * x[i][k + e];
+        for (Index e = 0; e < kBlock; ++e) zd[k + e] = s[e];
+    }
+    for (; k < n; ++k) {
+        double s = c[0] * x[0][k];
+        for (int i = 1; i < nvec; ++i) s += c[i] * x[i][k];
+        zd[k] = s;
+    }
     return 0;
 }
 

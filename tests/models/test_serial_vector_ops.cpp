@@ -117,25 +117,31 @@ TEST_F(SerialVectorOps, ElementwiseOperationsAndReductionsAreBitIdentical) {
 
 TEST_F(SerialVectorOps, RungeKuttaStageSumsAreBitIdenticalToTheUnfusedSums) {
     // ARKODE forms a stage as N_VLinearCombination; Debian's vectors (fused operations off) do
-    // it as a scale and a sequence of N_VLinearSum: the result the solvers had before.
-    for (int nvec = 1; nvec <= 8; ++nvec) {
+    // it as a scale and a sequence of N_VLinearSum: the result the solvers had before. Ours sums
+    // four elements at a time in one pass (n = 31: seven blocks and a tail of three), and falls
+    // back to the passes beyond 16 terms; terms of +-1 and 0 take NVECTOR_SERIAL's special cases.
+    for (int nvec = 1; nvec <= 18; ++nvec) {
         for (int alias = 0; alias < 2; ++alias) {                  // z separate, z == X[0]
             for (int unitFirst = 0; unitFirst < 2; ++unitFirst) {  // c[0] == 1 or not
-                std::vector<N_Vector> X0, X1;
-                std::vector<double> c;
-                for (int i = 0; i < nvec; ++i) {
-                    auto [a, b] = pair();
-                    X0.push_back(a);
-                    X1.push_back(b);
-                    c.push_back(i == 0 && unitFirst ? 1.0 : coefficients[(i * 5 + 3) % 7] * 0.9);
+                for (int special = 0; special < 2; ++special) {    // terms of +-1, 0 or none
+                    std::vector<N_Vector> X0, X1;
+                    std::vector<double> c;
+                    for (int i = 0; i < nvec; ++i) {
+                        auto [a, b] = pair();
+                        X0.push_back(a);
+                        X1.push_back(b);
+                        c.push_back(i == 0 && unitFirst
+                                        ? 1.0
+                                        : coefficients[(i * 5 + 3) % 7] * (special ? 1.0 : 0.9));
+                    }
+                    if (nvec == 2 && !unitFirst) c[1] = alias ? -c[0] : c[0];  // c0 = +-c1
+                    auto [z0, z1] = pair();
+                    N_Vector zd = alias ? X0[0] : z0;
+                    N_Vector zo = alias ? X1[0] : z1;
+                    ASSERT_EQ(N_VLinearCombination(nvec, c.data(), X0.data(), zd), 0);
+                    ASSERT_EQ(N_VLinearCombination(nvec, c.data(), X1.data(), zo), 0);
+                    EXPECT_TRUE(same(zd, zo)) << "nvec " << nvec << " alias " << alias;
                 }
-                if (nvec == 2 && !unitFirst) c[1] = alias ? -c[0] : c[0];  // c0 = +-c1
-                auto [z0, z1] = pair();
-                N_Vector zd = alias ? X0[0] : z0;
-                N_Vector zo = alias ? X1[0] : z1;
-                ASSERT_EQ(N_VLinearCombination(nvec, c.data(), X0.data(), zd), 0);
-                ASSERT_EQ(N_VLinearCombination(nvec, c.data(), X1.data(), zo), 0);
-                EXPECT_TRUE(same(zd, zo)) << "nvec " << nvec << " alias " << alias;
             }
         }
     }

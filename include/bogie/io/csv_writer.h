@@ -55,6 +55,10 @@ class CsvWriter {
     std::size_t m_columns;
     int m_digits;
     std::string m_buffer;
+    /// one row's numbers and commas: at most kMaxNumberChars characters a number with its comma
+    /// (writeSignificantDigits needs 32 of room; %.30g takes at most 37)
+    static constexpr std::size_t kMaxNumberChars = 41;
+    std::vector<char> m_scratch;
     std::chrono::steady_clock::time_point m_lastFlush;
 };
 
