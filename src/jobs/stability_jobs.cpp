@@ -148,27 +148,47 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
                     largestLateralSwing(rec, layout, std::max(0.0, t0 - 1.0), t0).first;
         }
         m.model->setProgram(constantProgram(s));
+        const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
         try {
             p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
         } catch (const SolverError& e) {
             // Say what the settling run ended in: a persisting oscillation means there is no
             // stable steady state to converge to (a limit cycle, e.g. chatter at a contact jump).
-            const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
             const auto [a, i] = largestLateralSwing(rec, layout, t0, t1);
             const auto q1 = rec.series(i);
             if (!(a > 1e-6)) throw;
-            double sum = 0;
-            int n = 0;
-            for (std::size_t k = 0; k < q1.size(); ++k)
-                if (rec.t[k] >= t0) sum += q1[k], ++n;
-            const double mean = n ? sum / n : 0.0;
-            throw SolverError(std::string(e.what()) +
-                              ". The settling run still oscillates at its end: " + layout.name(i) +
-                              " +-" + fmt("%.3f", a * 1e3) + " mm at " +
-                              fmt("%.1f", crossingFrequency(rec.t, q1, t0, t1)) + " Hz about " +
-                              fmt("%.2f", mean * 1e3) +
-                              " mm over the last second, so there is probably no stable steady "
-                              "state here (a limit cycle)");
+            // ... or that the run left an unstable equilibrium and oscillates about it: Newton
+            // once more from the state averaged over the last second (measured: R = 500 m,
+            // 4 deg, 50 m/s, a 23 Hz mode with Re +125 1/s, the run ends in a 12.7 Hz, 0.09 mm
+            // oscillation about 7.30 mm; Newton from its mean converges to the equilibrium at
+            // 7.36 mm, from its end it may not).
+            StateVector average = StateVector::Zero(r.finalState.size());
+            int count = 0;
+            for (std::size_t k = 0; k < rec.t.size(); ++k)
+                if (rec.t[k] >= t0) average += rec.y[k], ++count;
+            if (count > 0) {
+                average /= count;
+                try {
+                    p.equilibrium = findEquilibrium(*m.model, 0.0, average);
+                    count = -1;  // converged
+                } catch (const SolverError&) {
+                } catch (const DerailmentError&) {
+                }
+            }
+            if (count >= 0) {
+                double sum = 0;
+                int n = 0;
+                for (std::size_t k = 0; k < q1.size(); ++k)
+                    if (rec.t[k] >= t0) sum += q1[k], ++n;
+                const double mean = n ? sum / n : 0.0;
+                throw SolverError(std::string(e.what()) +
+                                  ". The settling run still oscillates at its end: " +
+                                  layout.name(i) + " +-" + fmt("%.3f", a * 1e3) + " mm at " +
+                                  fmt("%.1f", crossingFrequency(rec.t, q1, t0, t1)) + " Hz about " +
+                                  fmt("%.2f", mean * 1e3) +
+                                  " mm over the last second, so there is probably no stable steady "
+                                  "state here (a limit cycle)");
+            }
         }
     }
     const std::vector<Mode> modes =

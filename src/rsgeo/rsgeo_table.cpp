@@ -245,6 +245,7 @@ void RsgeoTable::validateAndPrepare(const std::vector<int>& lineNumbers) {
         }
     }
     m_step = (m_rows.back().y_m - m_rows.front().y_m) / static_cast<double>(n - 1);
+    m_invStep = 1.0 / m_step;
     const bool col13Zero =
         std::all_of(m_rows.begin(), m_rows.end(), [](const RsgeoRow& r) { return r.aR_m == 0.0; });
     if (col13Zero) {
@@ -294,7 +295,9 @@ RsgeoRow RsgeoTable::interpolate(double y_m, Interpolation method) const {
                                   " mm (" + m_source + ")");
     }
     const std::size_t n = m_rows.size();
-    std::size_t i = static_cast<std::size_t>(std::floor((y_m - y0) / m_step));
+    // the cell from the grid step (its reciprocal: no division; the guards below make the index
+    // exact whatever the rounding)
+    std::size_t i = static_cast<std::size_t>(std::floor((y_m - y0) * m_invStep));
     if (i > n - 2) i = n - 2;
     // Guard against rounding at a node: keep y within [y_i, y_i+1].
     while (i > 0 && y_m < m_rows[i].y_m) --i;

@@ -349,9 +349,9 @@ TEST(MultibodyContact, DefaultSolverTakesFewerEvaluationsThanBogackiShampineOnTh
 // modes is 1.69 ms (2 sqrt 2 / |lambda|, |lambda| = 1673 1/s), within 2 % of 2 sqrt 2 / (2 pi
 // 266 Hz), the fastest contact mode's frequency (README); without the cap the error control
 // finds the limit by rejecting steps. Over 10 s: with the cap at most half the rejected steps and
-// at most 95 % of the evaluations (measured 84 against 747 rejected, 25.6 k against 28.4 k
-// evaluations), q1's amplitude over the last second within 0.2 % of each other (measured 4.8300
-// against 4.8296 mm; RK Merson at 1e-9: 4.8292). Seen failing with the cap off by default.
+// at most 95 % of the evaluations (measured 75 against 759 rejected, 25.6 k against 28.5 k
+// evaluations), q1's amplitude over the last second within 0.2 % of each other (measured 4.8299
+// against 4.8297 mm; RK Merson at 1e-9: 4.8292). Seen failing with the cap off by default.
 TEST(MultibodyContact, StepCapAtTheStabilityLimitSavesTheRejectedSteps) {
     MultibodyModel mb(kCooperrider, reportParameters(), reportTable());
     mb.setProgram(program(130));

@@ -60,13 +60,19 @@ TEST(MultibodyModelFile, CooperriderHas16DofAndTwoSpinCoordinates) {
     // 2 spin angles: 16 free q + 16 free u = 32 = 30 + 2.
     EXPECT_EQ(m.extraColumns(), (std::vector<std::string>{"spin_f_rad", "spin_r_rad"}));
     EXPECT_EQ(m.numAuxiliaryStates(), 0);  // our spring-dampers carry no z (LinearBushing would)
-    // Prescribed track frames on straight track: centre Planar (3) + its roll pin; the local
-    // frames of the wheelsets are welded to it.
-    EXPECT_EQ(m.numMobilities(), 16 + 3 + 1);
+    // Prescribed track frames on straight level track: the centre Planar (3) only; the local
+    // frames of the wheelsets are frames of it.
+    EXPECT_EQ(m.numMobilities(), 16 + 3);
     // In a curve: centre Planar (3) + 2 offset Planars on the arc (3 each) + 3 roll pins.
     m.setProgram(program(30, 1000));
     EXPECT_EQ(m.numFreeMobilities(), 16);
     EXPECT_EQ(m.numMobilities(), 16 + 3 + 6 + 3);
+    // Straight and canted: the centre's roll pin (the local frames are frames of it); straight
+    // and level again: no pin.
+    m.setProgram(program(30, 0, 0.01));
+    EXPECT_EQ(m.numMobilities(), 16 + 3 + 1);
+    m.setProgram(program(30, 0));
+    EXPECT_EQ(m.numMobilities(), 16 + 3);
 }
 
 TEST(MultibodyModelFile, MassesAndInertiasAreTable21) {

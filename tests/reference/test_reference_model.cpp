@@ -225,7 +225,9 @@ TEST(ReferenceModelRhs, DerailmentNamesWheelset) {
 }
 
 // Derailment ends the run in bounded work. With our S1002/60E1 table at 130 m/s the hunting grows
-// into flange contact and the front wheelset reaches the table's edge near 0.6 s. The solver used
+// into flange contact and a wheelset reaches the table's edge near 0.6 s (which one first depends
+// on the path through the flange contact: the front one before this version's arithmetic of the
+// creepages and contact angles, the rear one since; the message names it). The solver used
 // to take every evaluation beyond the edge as a trial step to retry smaller and crept towards it
 // without end (millions of steps within one output interval at the default atol of rates). The
 // whole 0.6 s run takes about 30 000 evaluations; 100 000 leaves room for any tolerance change
@@ -242,7 +244,8 @@ TEST(ReferenceModelDynamics, DerailmentEndsTheRunInBoundedWork) {
     auto integ = makeSundialsIntegrator(m, s);
     const SimulationResult r = runSimulation(m, *integ, 0.0, y0, 1.0, 1e-3, nullptr);
     ASSERT_TRUE(r.derailed) << "the run reached 1 s without derailing";
-    EXPECT_THAT(r.derailmentMessage, ::testing::HasSubstr("front wheelset"));
+    EXPECT_THAT(r.derailmentMessage, ::testing::AnyOf(::testing::HasSubstr("front wheelset"),
+                                                      ::testing::HasSubstr("rear wheelset")));
     EXPECT_LT(integ->stats().rhsEvaluations, 100000);
 }
 
@@ -304,7 +307,7 @@ TEST(ReferenceModelDynamics, ErkAgreesWithTightBdfOnHuntingRun) {
 // The shipped scenarios' solver (straight.yaml: erk, ARKODE's Dormand-Prince 5(4), at rtol 1e-8,
 // atol 1e-9, rates x 100 1/s) on the README's main job (130 m/s, 10 s from q1 = 1 mm), against
 // the same method at rtol 1e-10, atol 1e-12: q1's amplitude over the last second within 0.2 % and
-// its frequency within 0.1 %, the aims of issue 14 (measured 5.0321 against 5.0330 mm; 5.669 Hz
+// its frequency within 0.1 %, the aims of issue 14 (measured 5.0324 against 5.0330 mm; 5.669 Hz
 // both). The growth from 1 mm to the cycle amplifies integration error, so a setting that costs
 // accuracy shows here (seen failing with erk3 at rtol 1e-5, atol 1e-6 in straight.yaml: 0.81 %;
 // 1e-4, 1e-5: 1.05 %).

@@ -253,13 +253,16 @@ TEST(Bifurcation, StartsOnTheAttractorNotOnANearbyUnstableCycle) {
 }
 
 // The README's fold of the report's model on straight track (`bogie bifurcation straight.yaml
-// --stop-at-fold`): 53.53 m/s (4.705 Hz), 32 orbits from 130 m/s. This model's fold depends on the
-// branch's path (the attractor's jump at 93.3 m/s is re-settled by simulation, README), and so on
-// the solver of the job's time-domain runs, the scenario's (seen failing with erk3 at rtol 1e-6,
+// --stop-at-fold`): 53.60 m/s (4.695 Hz), 37 orbits from 130 m/s, confirmed by following the
+// branch back. This model's fold depends on the branch's path (a loss of stability and a jump of
+// the attractor, re-settled by simulation, where the path meets one, README), and so on the
+// solver of the job's time-domain runs, the scenario's (seen failing with erk3 at rtol 1e-6,
 // atol 1e-7 in straight.yaml: 53.56 m/s, 39 orbits), and even on the last bits of the contact
-// force (53.63 m/s, 40 orbits, before the Hertz semi-axis scale became sqrt(1 + dq/q0) instead
-// of the cube root of N/N0). Tolerance 0.01 m/s: the fold is printed to 0.01 m/s. About 30 s on
-// 2 threads.
+// force and the outputs' interpolation: 53.63 m/s (40 orbits) before the Hertz semi-axis scale
+// became sqrt(1 + dq/q0) instead of the cube root of N/N0, 53.53 m/s (32 orbits, the branch's end
+// after a jump at 93.3 m/s) before this version's creepage and contact-angle arithmetic and cubic
+// output interpolation. Tolerance 0.01 m/s: the fold is printed to 0.01 m/s. About 30 s on 2
+// threads.
 TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     bogie::test::TempDir dir;
     const Scenario s = loadScenario(kStraight);
@@ -269,8 +272,8 @@ TEST(Bifurcation, FoldOfTheMainJobIsTheReadmeValue) {
     o.plots = false;
     const BifurcationReport r = bifurcationDiagram(m, s, dir.path(), o);
     ASSERT_TRUE(r.foldFound) << r.stopReason;
-    EXPECT_NEAR(r.fold_mps, 53.53, 0.01);
-    EXPECT_NEAR(r.foldFrequency_Hz, 4.705, 0.001);
+    EXPECT_NEAR(r.fold_mps, 53.60, 0.01);
+    EXPECT_NEAR(r.foldFrequency_Hz, 4.695, 0.001);
     EXPECT_THAT(r.json.value("integrator", std::string()), ::testing::HasSubstr("Dormand-Prince"));
 }
 

@@ -235,13 +235,13 @@ TEST(GridSweep, KilledSweepResumes) {
     EXPECT_EQ(rowsWithoutWallTime(dir + "/sweep.csv"),
               rowsWithoutWallTime(d.file("whole/sweep.csv")));
     // The numbers are the limit cycle's: at 130 m/s, the scenario's own speed, the same run as
-    // `bogie simulate` of the scenario (10 s from q1 = 1 mm), whose summary gives q1 5.0321 mm
+    // `bogie simulate` of the scenario (10 s from q1 = 1 mm), whose summary gives q1 5.0324 mm
     // and 5.669 Hz over the last second (README; the rtol 1e-10 run gives 5.0330 mm); the sweep
     // must measure that run alike.
     const bogie::test::CsvTable t(d.file("whole/sweep.csv"));
     ASSERT_EQ(t.size(), 4u);
     ASSERT_EQ(t.number(1, "speed_mps"), 130);
-    EXPECT_NEAR(t.number(1, "lc_q1_amplitude_m"), 5.0321e-3, 1e-7);
+    EXPECT_NEAR(t.number(1, "lc_q1_amplitude_m"), 5.0324e-3, 1e-7);
     EXPECT_NEAR(t.number(1, "lc_frequency_Hz"), 5.669, 1e-3);
     EXPECT_GT(t.number(3, "lc_q1_amplitude_m"), 3e-3);  // 140 m/s: hunting too
 }

@@ -63,6 +63,11 @@ class ReferenceModel : public BogieModel {
                            ContactOutput& out) const;
 
     BogieParameters m_p;
+    /// 1 / mass [1/kg] and 1 / inertia [1/(kg m^2)] of the parameter set: the equations of
+    /// motion multiply by them (a multiplication instead of a division per equation)
+    struct Inverses {
+        double mw, Iwx, Iwy, Iwz, mf, Ifx, Ify, Ifz, Icx;
+    } m_inv{};
     std::shared_ptr<const RsgeoTable> m_table;
     Options m_options;
     OperatingProgram m_program;

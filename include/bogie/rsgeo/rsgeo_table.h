@@ -131,6 +131,7 @@ class RsgeoTable {
     std::vector<RsgeoRow> m_rows;
     std::vector<RsgeoRow> m_secondDerivatives;  ///< natural cubic spline moments, per column
     double m_step = 0;
+    double m_invStep = 0;  ///< 1 / m_step [1/m]
     bool m_railLateralDerived = false;
     std::vector<std::string> m_warnings;
     std::vector<std::string> m_notes;

@@ -70,8 +70,9 @@ inline CreepForce sheCreepForce(double xi_x, double xi_y, double xi_s_per_m, dou
     if (Flin == 0.0) return f;  // no creepage, no force (saturation 1)
     const double limit = mu * contact.N_N;
     const double u = Flin / limit;
-    const double F = u < 3.0 ? limit * (u - u * u / 3.0 + u * u * u / 27.0) : limit;
-    f.saturation = F / Flin;
+    // |F| / |F~| = (u - u^2/3 + u^3/27) / u (u < 3), else 1 / u: one division for both
+    constexpr double kThird = 1.0 / 3.0, kOne27th = 1.0 / 27.0;
+    f.saturation = u < 3.0 ? 1.0 - u * kThird + u * u * kOne27th : limit / Flin;
     f.Fx_N = f.saturation * Fx;
     f.Fy_N = f.saturation * Fy;
     return f;

@@ -128,6 +128,7 @@ struct Impl {
     Shared shared;
     mbfile::ModelFile file;
     bool curved = false;  ///< track frames built for a curve (arc offsets) or straight track
+    bool canted = false;  ///< the centre track frame rolled (cant somewhere in the program)
     std::unique_ptr<SimTK::MultibodySystem> system;
     std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter;
     std::unique_ptr<SimTK::GeneralForceSubsystem> forces;
@@ -147,8 +148,9 @@ struct Impl {
     int numFree = 0;
     std::optional<StateVector> kineticWeights;  ///< cached MultibodyModel::kineticEnergyWeights()
 
-    /// (Re)builds the Simbody system for the model file (track topology by `curved`). Force and
-    /// motion elements keep a pointer to `shared`, so an Impl must not move after build().
+    /// (Re)builds the Simbody system for the model file (track topology by `curved`, `canted`).
+    /// Force and motion elements keep a pointer to `shared`, so an Impl must not move after
+    /// build().
     void build(const mbfile::ModelFile& f);
     /// Frame of link `link` in the body carrying it (bodyOf): identity unless it is in offsetOf.
     /// Only translations are folded, so a link's axes are its body's.

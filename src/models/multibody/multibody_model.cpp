@@ -646,10 +646,12 @@ void Impl::build(const mbfile::ModelFile& f) {
     const Rotation zToX(Pi / 2, YAxis);  // F's z axis along the parent's x axis
     // Straight track (no curvature in the program): the local track frames are the centre frame
     // shifted along x (welds, no prescribed motion: fewer bodies, cheaper). In a curve each local
-    // frame sits on the arc (offset Planar) and is rolled about its own x axis.
-    MobilizedBody centreRoll;
+    // frame sits on the arc (offset Planar) and is rolled about its own x axis. Without cant
+    // anywhere in the program the centre frame is the level frame itself (its roll is zero
+    // throughout: no roll body).
+    MobilizedBody centreRoll = level;
     for (const auto& tf : f.trackFrames) {
-        if (tf.x_m == 0) {
+        if (tf.x_m == 0 && (curved || canted)) {
             centreRoll =
                 MobilizedBody::Pin(level, Transform(zToX), Body::Massless(), Transform(zToX));
             Motion::Custom(centreRoll, new RollMotion(&shared, 0.0));
@@ -1049,8 +1051,13 @@ void MultibodyModel::setProgram(const OperatingProgram& program) {
     const bool curved = program.layout
                             ? program.layout->isCurved()
                             : program.start.curvature_per_m != 0 || program.radiusRate_m_per_s != 0;
-    if (curved != m->curved) {  // straight <-> curve: rebuild the track-frame topology
+    // (a layout's isCurved() includes its cant)
+    const bool canted = program.layout ? curved
+                                       : program.start.superelevation_rad != 0 ||
+                                             program.superelevationRate_rad_per_s != 0;
+    if (curved != m->curved || canted != m->canted) {  // rebuild the track-frame topology
         m->curved = curved;
+        m->canted = canted;
         const mbfile::ModelFile f = m->file;
         m->build(f);
     }

@@ -23,6 +23,9 @@ ReferenceModel::ReferenceModel(BogieParameters params, std::shared_ptr<const Rsg
     m_p.requireReportKeys("the reference model (the report's equations)");
     m_layout = reportLayout(m_p.b_m);
     m_contacts.resize(4);
+    const BogieParameters& p = m_p;
+    m_inv = {1 / p.m_w_kg,     1 / p.I_wx_kg_m2, 1 / p.I_wy_kg_m2, 1 / p.I_wz_kg_m2, 1 / p.m_f_kg,
+             1 / p.I_fx_kg_m2, 1 / p.I_fy_kg_m2, 1 / p.I_fz_kg_m2, 1 / p.I_cx_kg_m2};
 }
 
 namespace {
@@ -71,12 +74,16 @@ void ReferenceModel::findContactForces(const WheelsetTrack& track, const StateVe
     const double phiSE = op.superelevation_rad;
     const double alpha = track.alpha_rad;  // +-b/R (Appendix C, psi -> psi+alpha)
     const double Omega0 = v / p.r0_m;
+    const double invV = 1.0 / v;  // the creepages' 1/v, one division
     const double a = p.a_m;
     // contact damping (not in the report): vertical, at the wheel's lever aw (roll phi > 0 lifts
     // the left wheel), on the wheel's vertical velocity zdot +- aw phidot over its rail
     const double cz = m_options.contactForces ? p.c_contact_N_s_per_m : 0.0;
     // each angle's sine and cosine once (the compiler may not merge repeated calls: errno)
     const double cosSE = std::cos(phiSE);
+    // the wheelset roll's sine and cosine, for the contact angles in the track frame delta +- phi
+    // (angle sums: one sine and cosine per wheelset instead of one per wheel)
+    const double sinPhi = std::sin(phi), cosPhi = std::cos(phi);
 
     for (int side : {LEFT, RIGHT}) {
         // the wheelset's motion relative to this wheel's rail (irregularities; exact zeros
@@ -93,8 +100,9 @@ void ReferenceModel::findContactForces(const WheelsetTrack& track, const StateVe
         const double delta = g.delta_rad;
         const double sinDelta = std::sin(delta), cosDelta = std::cos(delta);
         // the contact angle in the track frame: delta + phi (left), delta - phi (right)
-        const double deltaT = side == LEFT ? delta + phi : delta - phi;
-        const double sinDeltaT = std::sin(deltaT), cosDeltaT = std::cos(deltaT);
+        const double sPhi = side == LEFT ? sinPhi : -sinPhi;
+        const double sinDeltaT = sinDelta * cosPhi + cosDelta * sPhi;
+        const double cosDeltaT = cosDelta * cosPhi - sinDelta * sPhi;
 
         // dynamic_aux: additional penetration (Appendix D), Hertz update of N, a, b.
         const double dq =
@@ -107,22 +115,22 @@ void ReferenceModel::findContactForces(const WheelsetTrack& track, const StateVe
         const double psia = psi + alpha;
         if (side == LEFT) {
             xi_x = (v + psia * ydRel + r * (psia * phidot - (Omega0 + beta)) - aw * psidot +
-                    a * v * cosSE * k) /
-                   v;
+                    a * v * cosSE * k) *
+                   invV;
             xi_y =
                 ((-v * psia * (1 + a * cosSE * k) + phi * zdRel + ydRel + phidot * r) * cosDelta +
-                 (-phi * ydRel + zdRel + aw * phidot) * sinDelta) /
-                v;
-            xi_s = (-(Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) / v;
+                 (-phi * ydRel + zdRel + aw * phidot) * sinDelta) *
+                invV;
+            xi_s = (-(Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) * invV;
         } else {
             xi_x = (v + psia * ydRel + r * (psia * phidot - (Omega0 + beta)) + aw * psidot -
-                    a * v * cosSE * k) /
-                   v;
+                    a * v * cosSE * k) *
+                   invV;
             xi_y =
                 ((-v * psia * (1 - a * cosSE * k) + phi * zdRel + ydRel + phidot * r) * cosDelta -
-                 (-phi * ydRel + zdRel - aw * phidot) * sinDelta) /
-                v;
-            xi_s = ((Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) / v;
+                 (-phi * ydRel + zdRel - aw * phidot) * sinDelta) *
+                invV;
+            xi_s = ((Omega0 + beta - psia * phidot) * sinDelta + psidot * cosDelta) * invV;
         }
 
         // SHE: Kalker linear creep force saturated by Shen-Hedrick-Elkins.
@@ -205,8 +213,6 @@ void ReferenceModel::rhs(double t, const StateVector& yv, StateVector& f) {
     const double b = p.b_m, d1d1 = p.d1_m * p.d1_m, d2d2 = p.d2_m * p.d2_m;
     const double h1 = p.h1_m, h2 = p.h2_m, h3 = p.h3_m, h4 = p.h4_m;
     const double mw = p.m_w_kg, mf = p.m_f_kg, mrc = p.m_c_kg, mx = p.m_x_kg();
-    const double Iwx = p.I_wx_kg_m2, Iwy = p.I_wy_kg_m2, Iwz = p.I_wz_kg_m2;
-    const double Ifx = p.I_fx_kg_m2, Ify = p.I_fy_kg_m2, Ifz = p.I_fz_kg_m2, Icx = p.I_cx_kg_m2;
     const double g = p.g_m_per_s2;
     const double v = op.speed_mps;
     const double vvR = v * v * op.curvature_per_m;  // v*v/R
@@ -225,59 +231,59 @@ void ReferenceModel::rhs(double t, const StateVector& yv, StateVector& f) {
     for (int i = 1; i < kNumStates - 1; i += 2) F(i) = Y(i + 1);  // q_k' = q_k_dot
 
     F(2) = (fl.Fy_N + fr.Fy_N + fl.Ny_N + fr.Ny_N -
-            2 * k1 * (Y(1) - Y(9) - b * Y(11) - h1 * Y(13)) - mx * g * phi_SE_f + mw * vvR_f) /
-           mw;
+            2 * k1 * (Y(1) - Y(9) - b * Y(11) - h1 * Y(13)) - mx * g * phi_SE_f + mw * vvR_f) *
+           m_inv.mw;
     F(4) = (fr.aw_m * (fr.Fx_N + (fr.Fy_N + fr.Ny_N) * Y(3)) -
-            fl.aw_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * k2 * d1d1 * (Y(3) - Y(11))) /
-           Iwz;
+            fl.aw_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * k2 * d1d1 * (Y(3) - Y(11))) *
+           m_inv.Iwz;
     F(6) = (rl.Fy_N + rr.Fy_N + rl.Ny_N + rr.Ny_N -
-            2 * k1 * (Y(5) - Y(9) + b * Y(11) - h1 * Y(13)) - mx * g * phi_SE_r + mw * vvR_r) /
-           mw;
+            2 * k1 * (Y(5) - Y(9) + b * Y(11) - h1 * Y(13)) - mx * g * phi_SE_r + mw * vvR_r) *
+           m_inv.mw;
     F(8) = (rr.aw_m * (rr.Fx_N + (rr.Fy_N + rr.Ny_N) * Y(7)) -
-            rl.aw_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * k2 * d1d1 * (Y(7) - Y(11))) /
-           Iwz;
+            rl.aw_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * k2 * d1d1 * (Y(7) - Y(11))) *
+           m_inv.Iwz;
     F(10) = (2 * k1 * (Y(1) + Y(5) - 2 * Y(9) - 2 * h1 * Y(13)) +
              2 * k4 * (h2 * Y(13) + h3 * Y(15) - Y(9)) +
-             2 * D2 * (h2 * Y(14) + h3 * Y(16) - Y(10)) - mf * g * phi_SE + mf * vvR) /
-            mf;
+             2 * D2 * (h2 * Y(14) + h3 * Y(16) - Y(10)) - mf * g * phi_SE + mf * vvR) *
+            m_inv.mf;
     F(12) = (2 * d1d1 * k2 * (Y(3) + Y(7) - 2 * Y(11)) - k6 * Y(11) - D6 * Y(12) +
-             2 * b * k1 * (Y(1) - Y(5) - 2 * b * Y(11))) /
-            Ifz;
+             2 * b * k1 * (Y(1) - Y(5) - 2 * b * Y(11))) *
+            m_inv.Ifz;
     F(14) = (2 * k1 * h1 * (Y(1) + Y(5) - 2 * Y(9) - 2 * h1 * Y(13)) +
              2 * k4 * h2 * (Y(9) - h2 * Y(13) - h3 * Y(15)) +
              2 * D2 * h2 * (Y(10) - h2 * Y(14) - h3 * Y(16)) -
              2 * d2d2 * (k5 * (Y(13) - Y(15)) + D1 * (Y(14) - Y(16))) -
-             2 * d1d1 * k3 * (2 * Y(13) - Y(21) - Y(23))) /
-            Ifx;
+             2 * d1d1 * k3 * (2 * Y(13) - Y(21) - Y(23))) *
+            m_inv.Ifx;
     F(16) = (-2 * d2d2 * (k5 * (Y(15) - Y(13)) + D1 * (Y(16) - Y(14))) +
              2 * k4 * h3 * (Y(9) - h2 * Y(13) - h3 * Y(15)) +
              2 * D2 * h3 * (Y(10) - h2 * Y(14) - h3 * Y(16)) + h4 * mrc * g * (phi_SE + Y(15)) -
-             h4 * mrc * vvR) /
-            Icx;
+             h4 * mrc * vvR) *
+            m_inv.Icx;
     F(18) = (fl.Fz_N + fr.Fz_N + fl.Nz_N + fr.Nz_N - mx * g + 2 * k3 * (Y(25) - Y(17)) -
-             mw * phi_SE_f * vvR_f) /
-            mw;
+             mw * phi_SE_f * vvR_f) *
+            m_inv.mw;
     F(20) = (rl.Fz_N + rr.Fz_N + rl.Nz_N + rr.Nz_N - mx * g + 2 * k3 * (Y(25) - Y(19)) -
-             mw * phi_SE_r * vvR_r) /
-            mw;
+             mw * phi_SE_r * vvR_r) *
+            m_inv.mw;
     F(22) = (-fr.aw_m * (fr.Fz_N + fr.Nz_N - (fr.Fy_N + fr.Ny_N) * Y(21)) +
              fl.aw_m * (fl.Fz_N + fl.Nz_N - (fl.Fy_N + fl.Ny_N) * Y(21)) -
-             2 * k3 * d1d1 * (Y(21) - Y(13))) /
-            Iwx;
+             2 * k3 * d1d1 * (Y(21) - Y(13))) *
+            m_inv.Iwx;
     F(24) = (-rr.aw_m * (rr.Fz_N + rr.Nz_N - (rr.Fy_N + rr.Ny_N) * Y(23)) +
              rl.aw_m * (rl.Fz_N + rl.Nz_N - (rl.Fy_N + rl.Ny_N) * Y(23)) -
-             2 * k3 * d1d1 * (Y(23) - Y(13))) /
-            Iwx;
+             2 * k3 * d1d1 * (Y(23) - Y(13))) *
+            m_inv.Iwx;
     F(26) = (-2 * k3 * (2 * Y(25) - Y(17) - Y(19)) - 2 * k5 * Y(25) - 2 * D1 * Y(26) -
-             mf * phi_SE * vvR) /
-            mf;
-    F(28) = (-2 * b * k3 * (2 * b * Y(27) + Y(17) - Y(19))) / Ify;
+             mf * phi_SE * vvR) *
+            m_inv.mf;
+    F(28) = (-2 * b * k3 * (2 * b * Y(27) + Y(17) - Y(19))) * m_inv.Ify;
     F(29) = (-fr.r_m * (fr.Fx_N + (fr.Fy_N + fr.Ny_N) * Y(3)) -
-             fl.r_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * d1d1 * k3 * Y(3) * Y(13)) /
-            Iwy;
+             fl.r_m * (fl.Fx_N + (fl.Fy_N + fl.Ny_N) * Y(3)) - 2 * d1d1 * k3 * Y(3) * Y(13)) *
+            m_inv.Iwy;
     F(30) = (-rr.r_m * (rr.Fx_N + (rr.Fy_N + rr.Ny_N) * Y(7)) -
-             rl.r_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * d1d1 * k3 * Y(7) * Y(13)) /
-            Iwy;
+             rl.r_m * (rl.Fx_N + (rl.Fy_N + rl.Ny_N) * Y(7)) - 2 * d1d1 * k3 * Y(7) * Y(13)) *
+            m_inv.Iwy;
 }
 
 }  // namespace bogie
