@@ -60,10 +60,9 @@ std::vector<std::string> SafetyEvaluator::columns() const {
 void SafetyEvaluator::evaluate(double t, const StateVector& /*y*/, const ContactOutput& contacts,
                                std::vector<double>& row) const {
     const StateLayout& l = m_model.layout();
-    row.clear();
+    row.clear();  // (the caller's row keeps its capacity: no allocation per output)
     row.push_back(t);
     row.push_back(m_model.program().distance_m(t));
-    std::vector<double> sumY(l.wheelsets.size(), 0.0);
     for (std::size_t k = 0; k < contacts.size(); ++k) {
         const WheelContactOutput& w = contacts[k];
         const double Y = w.Fy_N + w.Ny_N, Q = w.Fz_N + w.Nz_N;
@@ -71,16 +70,23 @@ void SafetyEvaluator::evaluate(double t, const StateVector& /*y*/, const Contact
         row.push_back(Q);
         row.push_back(Q > 0 ? std::abs(Y) / Q : std::numeric_limits<double>::infinity());
         row.push_back((m_Q0[k] - Q) / m_Q0[k]);
-        sumY[k / 2] += Y;
     }
-    row.insert(row.end(), sumY.begin(), sumY.end());
+    // per wheelset the sum of its wheels' Y (each wheel's Y is row[2 + 4 k])
+    const std::size_t sums = row.size();
+    row.insert(row.end(), l.wheelsets.size(), 0.0);
+    for (std::size_t k = 0; k < contacts.size(); ++k) row[sums + k / 2] += row[2 + 4 * k];
     row.insert(row.end(), m_frames.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 std::vector<double> SafetyEvaluator::frameRates(const StateVector& y) const {
     std::vector<double> v;
-    for (int f : m_frames) v.push_back(y[m_model.layout()[f].partner]);
+    frameRates(y, v);
     return v;
+}
+
+void SafetyEvaluator::frameRates(const StateVector& y, std::vector<double>& rates) const {
+    rates.clear();
+    for (int f : m_frames) rates.push_back(y[m_model.layout()[f].partner]);
 }
 
 namespace {

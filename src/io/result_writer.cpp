@@ -31,12 +31,18 @@ std::vector<std::string> contactColumns(const StateLayout& layout) {
 }
 
 std::vector<double> contactRow(double t, const ContactOutput& c) {
-    std::vector<double> v{t};
+    std::vector<double> v;
+    contactRow(t, c, v);
+    return v;
+}
+
+void contactRow(double t, const ContactOutput& c, std::vector<double>& v) {
+    v.clear();
+    v.push_back(t);
     for (const WheelContactOutput& o : c) {
         v.insert(v.end(), {o.Fx_N, o.Fy_N, o.Fz_N, o.Ny_N, o.Nz_N, o.N_N, o.xi_x, o.xi_y,
                            o.xi_s_per_m, o.saturation, o.delta_rad});
     }
-    return v;
 }
 
 nlohmann::json layoutJson(const StateLayout& layout) {
@@ -93,7 +99,8 @@ void ResultWriter::onOutput(double t, const StateVector& y, const ContactOutput&
     appendStateRow(m_row, t, y, m_layout, m_extraColumns, extras);
     if (m_distance) m_row.push_back(m_distance(t));
     m_states->addRow(m_row);
-    m_contact->addRow(contactRow(t, contacts));
+    contactRow(t, contacts, m_contactRow);
+    m_contact->addRow(m_contactRow);
     m_lastRow = m_row;
 }
 
@@ -148,15 +155,16 @@ SafetyWriter::SafetyWriter(const std::string& dir, BogieModel& model) : m_eval(m
 
 void SafetyWriter::onOutput(double t, const StateVector& y, const ContactOutput& contacts,
                             const std::vector<std::pair<std::string, double>>&) {
-    Pending p;
+    Pending p = std::move(m_spare);  // the buffers of the row written last: no allocation
     p.t = t;
     m_eval.evaluate(t, y, contacts, p.row);
-    p.rates = m_eval.frameRates(y);
+    m_eval.frameRates(y, p.rates);
     m_last.push_back(std::move(p));
     const std::size_t n = m_last.size();
     if (n == 2) write(m_last[0], nullptr, &m_last[1]);  // the first row: forward difference
     if (n == 3) {
         write(m_last[1], &m_last[0], &m_last[2]);
+        m_spare = std::move(m_last.front());
         m_last.erase(m_last.begin());
     }
 }

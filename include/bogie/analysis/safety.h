@@ -57,6 +57,8 @@ class SafetyEvaluator {
     std::size_t frameCount() const { return m_frames.size(); }
     /// The rates of the frames' lateral coordinates [m/s].
     std::vector<double> frameRates(const StateVector& y) const;
+    /// The same into `rates` (resized; no allocation once it has the capacity).
+    void frameRates(const StateVector& y, std::vector<double>& rates) const;
     const std::vector<double>& staticWheelLoads_N() const { return m_Q0; }
 
   private:

@@ -42,6 +42,8 @@ void appendStateRow(std::vector<double>& row, double t, const StateVector& y,
 std::vector<std::string> contactColumns(const StateLayout& layout);
 /// Values of a contact.csv row.
 std::vector<double> contactRow(double t, const ContactOutput& c);
+/// The same into `row` (resized; no allocation once it has the capacity).
+void contactRow(double t, const ContactOutput& c, std::vector<double>& row);
 
 /// Writes DIR/layout.json: the model's states (name, unit) in output order and its wheelsets (name,
 /// lateral and yaw coordinate, wheel names), so that readers (bogie plot) need no model.
@@ -67,7 +69,8 @@ class ResultWriter : public SimulationObserver {
     std::string m_dir;
     StateLayout m_layout;
     std::vector<std::string> m_extraColumns;
-    std::vector<double> m_row;  ///< work row (no allocation per output)
+    std::vector<double> m_row;         ///< work row (no allocation per output)
+    std::vector<double> m_contactRow;  ///< work row of contact.csv (the same)
     std::unique_ptr<CsvWriter> m_states;
     std::unique_ptr<CsvWriter> m_contact;
     std::vector<double> m_lastRow;
@@ -94,6 +97,7 @@ class SafetyWriter : public SimulationObserver {
     SafetyEvaluator m_eval;
     std::unique_ptr<CsvWriter> m_csv;
     std::vector<Pending> m_last;  ///< the last two outputs (the older not yet written)
+    Pending m_spare;              ///< the storage of the last row written, for the next
 };
 
 }  // namespace bogie
