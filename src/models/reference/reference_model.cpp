@@ -2,6 +2,9 @@
 // Y(i) is the listing's 1-based y[i]; F(i) its f[i]. Comments name the listing function each part
 // comes from. Deviations from the listing: none in the equations (see docs/report-vs-listing.md for
 // the places where the printed equations differ, and for parentheses lost in the printed listing).
+// Their arithmetic differs where it is cheaper and equal in exact arithmetic: divisions by the
+// masses, inertias and v are multiplications by reciprocals, and the sines and cosines of the
+// contact angles in the track frame (delta +- phi) come from angle sums.
 
 #include "bogie/models/reference_model.h"
 
