@@ -185,17 +185,19 @@ TEST(Bifurcation, CurveHysteresisCase) {
 // the attractor collapses just below it (the cycle outlives the fold by the time it takes to
 // decay). With contact damping the continuation follows the full model (only the frame pitch,
 // undamped and driving nothing, is slaved) and the two agree within the 0.3 m/s;
-// measured: fold 53.61 m/s, collapse 53.42 m/s. Without it (the report's model) they do not, and
+// measured: fold 53.51 m/s (the branch's end; 53.61 before this version's creepage and
+// contact-angle arithmetic), collapse 53.42 m/s. Without it (the report's model) they do not, and
 // for a physical reason: the undamped contact modes are excited on the cycle and grow (measured:
 // their deviation from the periodic orbit grows 3-fold in 8 s at 55 m/s), so the simulated
 // attractor is a cycle with contact chatter, not the periodic orbit continued, and it lives down
-// to 54.08 m/s against the orbit's fold at 53.58 m/s (README, *Bifurcation diagram*).
+// to 54.09 m/s against the orbit's fold at 53.56 m/s (README, *Bifurcation diagram*).
 //
 // One test for the continuation's checks (ctest runs each test in its own process: the
 // continuation, about 2 minutes, is computed once): the fold against the slow ramp, the fold's
 // state on both sides of it, the equilibrium branch. With contact damping: the report's model
 // (no contact damping) is the README's example from 130 m/s and the curve case above; its fold
-// from 55 m/s (53.58 m/s; 53.55-53.57 before this version's contact-law change) and its fold state
+// from 55 m/s (53.56 m/s; 53.58 before this version's arithmetic, 53.55-53.57 before the
+// contact-law change) and its fold state
 // (hunting 1 m/s above, dying 1 m/s below) were measured with this test before it moved to the
 // damped model (one continuation less in CI).
 TEST(Bifurcation, StraightTrackShortVariant) {
