@@ -137,8 +137,8 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         if (r.solverFailed) throw SolverError("the settling run failed: " + r.solverMessage);
         p.settle_s = r.tEnd_s;
         const StateLayout& layout = m.model->layout();
+        const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);  // the run's last second
         {
-            const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
             const auto [a, i] = largestLateralSwing(rec, layout, t0, t1);
             p.settlingAmplitude_m = a;
             p.settlingCoordinate = layout.name(i);
@@ -148,7 +148,6 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
                     largestLateralSwing(rec, layout, std::max(0.0, t0 - 1.0), t0).first;
         }
         m.model->setProgram(constantProgram(s));
-        const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);
         try {
             p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
         } catch (const SolverError& e) {
@@ -166,29 +165,24 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
             int count = 0;
             for (std::size_t k = 0; k < rec.t.size(); ++k)
                 if (rec.t[k] >= t0) average += rec.y[k], ++count;
+            bool converged = false;
             if (count > 0) {
-                average /= count;
+                average /= count;  // (its component i is the mean the message below quotes)
                 try {
                     p.equilibrium = findEquilibrium(*m.model, 0.0, average);
-                    count = -1;  // converged
+                    converged = true;
                 } catch (const SolverError&) {
                 } catch (const DerailmentError&) {
                 }
             }
-            if (count >= 0) {
-                double sum = 0;
-                int n = 0;
-                for (std::size_t k = 0; k < q1.size(); ++k)
-                    if (rec.t[k] >= t0) sum += q1[k], ++n;
-                const double mean = n ? sum / n : 0.0;
+            if (!converged)
                 throw SolverError(std::string(e.what()) +
                                   ". The settling run still oscillates at its end: " +
                                   layout.name(i) + " +-" + fmt("%.3f", a * 1e3) + " mm at " +
                                   fmt("%.1f", crossingFrequency(rec.t, q1, t0, t1)) + " Hz about " +
-                                  fmt("%.2f", mean * 1e3) +
+                                  fmt("%.2f", average[i] * 1e3) +
                                   " mm over the last second, so there is probably no stable steady "
                                   "state here (a limit cycle)");
-            }
         }
     }
     const std::vector<Mode> modes =
