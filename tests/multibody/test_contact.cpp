@@ -14,6 +14,7 @@
 
 #include "bogie/common/errors.h"
 #include "bogie/jobs/compare.h"
+#include "bogie/jobs/model_registry.h"
 #include "bogie/scenario/scenario.h"
 #include "mb_support.h"
 #include "models/multibody/multibody_impl.h"
@@ -209,12 +210,15 @@ TEST(MultibodyContact, OutputsBetweenStepsAreInterpolatedToTheIntegrationAccurac
     EXPECT_LT(worst / amplitude, 1e-3);
 }
 
-// The contact quantities written at an output (contact.csv, safety.csv) come from a Velocity
-// realization and the contact element's own evaluation without its forces: they must be, bit for
-// bit, those of the force evaluation of a right-hand side at the same state (each quantity,
-// including the contact damping's vertical share). On the hunting cycle at 130 m/s with contact
-// damping, so that every term is non-zero; a different state evaluated in between, so that a
-// stale copy of the last evaluation would fail.
+// The contact quantities written at an output (contact.csv, safety.csv) come from the model's
+// own forward kinematics of its mobilizers (Impl::bodyKinematics, no Simbody realization) and the
+// contact element's evaluation without its forces: they must be those of the force evaluation of
+// a right-hand side at the same state (Simbody's realization) to round-off, each quantity
+// relative to its own magnitude over the four wheels (1e-12: the two paths compose the same
+// transforms in a different order, about 1e-15 apart; a wrong mobilizer formula, frame or
+// velocity term is off by far more). On the hunting cycle at 130 m/s with contact damping, so
+// that every term is non-zero; a different state evaluated in between, so that a stale copy of
+// the last evaluation would fail.
 TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
     BogieParameters p = reportParameters();
     p.set("c_contact_N_s_per_m", 3e4);
@@ -240,12 +244,104 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
             o.Fx_N,       o.Fy_N,       o.Fz_N,      o.Ny_N, o.Nz_N, o.N_N, o.xi_x, o.xi_y,
             o.xi_s_per_m, o.saturation, o.delta_rad, o.dq_m, o.a_m,  o.b_m, o.r_m,  o.aw_m};
     };
+    std::array<double, 16> scale{};
+    for (std::size_t w = 0; w < 4; ++w) {
+        const auto fa = quantities(viaForces[w]);
+        for (std::size_t k = 0; k < fa.size(); ++k) scale[k] = maxAbs(scale[k], fa[k]);
+    }
     for (std::size_t w = 0; w < 4; ++w) {
         EXPECT_NE(viaForces[w].Nz_N, noDamping[w].Nz_N) << "no damping share";
         const auto fa = quantities(viaForces[w]), fb = quantities(viaOutput[w]);
-        for (std::size_t k = 0; k < fa.size(); ++k)
-            EXPECT_EQ(fa[k], fb[k]) << "wheel " << w << " quantity " << k;
+        for (std::size_t k = 0; k < fa.size(); ++k) {
+            ASSERT_GT(scale[k], 0) << "quantity " << k << " zero on every wheel";
+            EXPECT_LE(std::abs(fa[k] - fb[k]), 1e-12 * scale[k])
+                << "wheel " << w << " quantity " << k << ": " << fa[k] << " against " << fb[k];
+        }
     }
+}
+
+// Impl::bodyKinematics (the outputs' poses and velocities) against Simbody's Position and
+// Velocity realization of the same state, for every body of every topology the track builds:
+// straight level track (the centre frame only), a canted curve (the centre roll pin, the local
+// frames' prescribed offsets on the arc and their rolls, radius and cant ramping so that the
+// prescribed rates are non-zero), the model with a Maxwell yaw damper, and the full car (Gimbal
+// frames, four wheelsets). Random states of typical magnitude (1 mm or 1 mrad; 1 cm/s or
+// 10 mrad/s; spin perturbations 0.1 rad/s) at t = 0.7 s. Tolerance: 1e-12 m and 1e-12 of the
+// rotation matrix entries, 1e-9 m/s and 1e-9 rad/s against speeds of 130 m/s and spin rates of
+// 280 rad/s (round-off; a wrong axis, sign or frame is off by 1e-6 or more).
+TEST(MultibodyContact, OwnBodyKinematicsAgreeWithSimbodysRealization) {
+    struct Case {
+        std::string name;
+        std::unique_ptr<MultibodyModel> model;
+    };
+    std::vector<Case> cases;
+    {
+        auto m = std::make_unique<MultibodyModel>(kCooperrider, reportParameters(), reportTable());
+        m->setProgram(program(130));
+        cases.push_back({"straight", std::move(m)});
+    }
+    {
+        auto m = std::make_unique<MultibodyModel>(kCooperrider, reportParameters(), reportTable());
+        OperatingProgram pr = program(50, 600, 0.1);
+        pr.radiusRate_m_per_s = 20;
+        pr.superelevationRate_rad_per_s = 0.01;
+        pr.speedRate_mps2 = 0.5;
+        m->setProgram(pr);
+        cases.push_back({"canted curve", std::move(m)});
+    }
+    {
+        auto m = std::make_unique<MultibodyModel>(kModels + "/cooperrider-yaw-damper-series.urdf",
+                                                  reportParameters(), reportTable());
+        m->setProgram(program(70, 1500, 0.05));
+        cases.push_back({"Maxwell yaw damper", std::move(m)});
+    }
+    ModelSetup fullCar =
+        buildModel(loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/full-car.yaml"));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int compared = 0;
+    auto check = [&](const std::string& name, MultibodyModel& model) {
+        mb::Impl& m = multibodyImpl(model);
+        for (int trial = 0; trial < 3; ++trial) {
+            StateVector y(model.layout().size());
+            for (int i = 0; i < model.layout().size(); ++i) {
+                const StateInfo& x = model.layout()[i];
+                y[i] = u(rng) * (x.kind == StateKind::Position ? 1e-3
+                                 : x.kind == StateKind::Rate   ? 1e-2
+                                 : x.unit == "m"               ? 1e-3  // a damper displacement
+                                                               : 0.1);               // a spin perturbation
+            }
+            const double t = 0.7;
+            m.setState(t, y, true, false);
+            m.bodyKinematics();
+            m.setState(t, y, true);
+            m.system->realize(m.state, SimTK::Stage::Velocity);
+            for (int b = 1; b < m.matter->getNumBodies(); ++b) {
+                const SimTK::MobilizedBody& mob =
+                    m.matter->getMobilizedBody(SimTK::MobilizedBodyIndex(b));
+                const SimTK::Transform& X = mob.getBodyTransform(m.state);
+                const SimTK::SpatialVec& V = mob.getBodyVelocity(m.state);
+                const SimTK::Transform& Xo = m.kinX[static_cast<std::size_t>(b)];
+                const SimTK::SpatialVec& Vo = m.kinV[static_cast<std::size_t>(b)];
+                const double dp = (X.p() - Xo.p()).norm();
+                double dR = 0;
+                for (int r = 0; r < 3; ++r)
+                    for (int c = 0; c < 3; ++c) dR = maxAbs(dR, X.R()[r][c] - Xo.R()[r][c]);
+                EXPECT_LT(dp, 1e-12) << name << " body " << b;
+                EXPECT_LT(dR, 1e-12) << name << " body " << b;
+                EXPECT_LT((V[0] - Vo[0]).norm(), 1e-9)
+                    << name << " body " << b << " w " << V[0] << " against " << Vo[0];
+                EXPECT_LT((V[1] - Vo[1]).norm(), 1e-9)
+                    << name << " body " << b << " v " << V[1] << " against " << Vo[1];
+                ++compared;
+            }
+        }
+    };
+    for (Case& c : cases) check(c.name, *c.model);
+    auto* car = dynamic_cast<MultibodyModel*>(fullCar.model.get());
+    ASSERT_NE(car, nullptr);
+    check("full car", *car);
+    EXPECT_GT(compared, 100);
 }
 
 // The default solver, erk4 (ARKODE's explicit classic Runge-Kutta 4 with Simbody as its

@@ -39,6 +39,27 @@ class ContactQuantities {
   public:
     virtual ~ContactQuantities() = default;
     virtual void evaluateQuantities(const SimTK::State& s) const = 0;
+    /// The same from body poses X_GB and spatial velocities V_GB in ground (indexed by
+    /// MobilizedBodyIndex, Impl::bodyKinematics) instead of a realized state; s gives the time.
+    virtual void evaluateQuantities(const SimTK::State& s,
+                                    const std::vector<SimTK::Transform>& X_GB,
+                                    const std::vector<SimTK::SpatialVec>& V_GB) const = 0;
+};
+
+/// One mobilizer as Impl::bodyKinematics sees it: the kind of its joint, its inboard frame F on
+/// the parent and its outboard frame M on the body (X_MB = ~X_BM), where its q and u sit in the
+/// Simbody state and, for a track frame, the motion that prescribes them.
+struct KinNode {
+    enum class Kind { Planar, Pin, Slider, Universal, Gimbal, Weld, TranslationPair };
+    enum class Prescribed { None, Velocity, Position };
+    Kind kind = Kind::Weld;
+    SimTK::MobilizedBody mob;
+    SimTK::Transform X_PF, X_MB;
+    SimTK::Vec3 a1{0}, a2{0};  ///< TranslationPair: its two unit axes in F
+    Prescribed prescribed = Prescribed::None;
+    const SimTK::Motion::Custom::Implementation* motion = nullptr;  ///< owned by the system
+    int parent = 0;                                                 ///< MobilizedBodyIndex
+    int q0 = 0, u0 = 0, n = 0;  ///< first q and u in the state and their number (q = u here)
 };
 
 /// Data the force and motion elements read at evaluation time (stable address inside Impl).
@@ -147,6 +168,10 @@ struct Impl {
     StateLayout layout;
     int numFree = 0;
     std::optional<StateVector> kineticWeights;  ///< cached MultibodyModel::kineticEnergyWeights()
+    /// Every mobilizer in MobilizedBodyIndex order (kinNodes[i] carries body i + 1).
+    std::vector<KinNode> kinNodes;
+    mutable std::vector<SimTK::Transform> kinX;  ///< bodyKinematics' results (index 0: ground)
+    mutable std::vector<SimTK::SpatialVec> kinV;
 
     /// (Re)builds the Simbody system for the model file (track topology by `curved`, `canted`).
     /// Force and motion elements keep a pointer to `shared`, so an Impl must not move after
@@ -158,8 +183,17 @@ struct Impl {
     /// Heading of coordinate c's local track frame relative to the centre's (zero unless c is a
     /// yaw measured from a frame ahead of or behind the centre).
     RelativeHeading headingOf(const CoordMap& c, double t) const;
-    /// Sets the work state from the model's state (and prescribes the track frames).
-    void setState(double t, const StateVector& y, bool zeroSpinAngles);
+    /// Sets the work state from the model's state and, if `prescribe`, prescribes the track
+    /// frames (a Position realization).
+    void setState(double t, const StateVector& y, bool zeroSpinAngles, bool prescribe = true);
+    /// Pose X_GB and spatial velocity V_GB (angular, linear of the body origin; ground axes)
+    /// of every body of the work state set by setState(..., prescribe = false), into kinX and
+    /// kinV: forward kinematics of the mobilizers' own formulas (Simbody's definitions of
+    /// Planar, Pin, Slider, Universal, Gimbal, Weld; TranslationPair), with the track frames'
+    /// q and u from their motions. The output's contact quantities need these only: a Simbody
+    /// Position and Velocity realization costs about half a right-hand-side evaluation. Agrees
+    /// with Simbody's realization to round-off (tests/multibody: MultibodyContact.*).
+    void bodyKinematics() const;
     /// State derivatives from the work state realized through Acceleration.
     void readDerivatives(StateVector& ydot) const;
     /// The model's state of a Simbody state, into y (sized by the caller or resized).

@@ -6,6 +6,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -222,6 +223,13 @@ class BodyKinematics {
         for (std::size_t i = 0; i < m_bodies.size(); ++i) {
             m_X[i] = m_bodies[i].getBodyTransform(s);
             if (velocities) m_V[i] = m_bodies[i].getBodyVelocity(s);
+        }
+    }
+    /// Every slot's pose and velocity from arrays indexed by MobilizedBodyIndex.
+    void read(const std::vector<Transform>& X_GB, const std::vector<SpatialVec>& V_GB) const {
+        for (std::size_t i = 0; i < m_bodies.size(); ++i) {
+            m_X[i] = X_GB[m_ix[i]];
+            m_V[i] = V_GB[m_ix[i]];
         }
     }
     const Transform& X_GB(int i) const { return m_X[static_cast<std::size_t>(i)]; }
@@ -495,19 +503,27 @@ class WheelRailForce : public Force::Custom::Implementation, public ContactQuant
 
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                    Vector&) const override {
+        m_kin.read(s, true);
         evaluate(s, &bodyForces);
     }
-    void evaluateQuantities(const State& s) const override { evaluate(s, nullptr); }
+    void evaluateQuantities(const State& s) const override {
+        m_kin.read(s, true);
+        evaluate(s, nullptr);
+    }
+    void evaluateQuantities(const State& s, const std::vector<Transform>& X_GB,
+                            const std::vector<SpatialVec>& V_GB) const override {
+        m_kin.read(X_GB, V_GB);
+        evaluate(s, nullptr);
+    }
     Real calcPotentialEnergy(const State&) const override { return 0; }
 
   private:
-    // The contact quantities of s (realized through Velocity) into lastContacts and, given
-    // bodyForces, the forces applied to the wheelsets.
+    // The contact quantities at time s.getTime() of the body kinematics read into m_kin into
+    // lastContacts and, given bodyForces, the forces applied to the wheelsets.
     void evaluate(const State& s, Vector_<SpatialVec>* bodyForces) const {
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
         const RsgeoTable& table = *m_sh->table;
         const double limit = table.wheelsetLimit_m();
-        m_kin.read(s, true);
         for (const ContactEl& c : m_contacts) {
             const Transform X_GT = m_kin.X_GB(c.slotTrack) * c.X_BT;
             const Transform X_TA = ~X_GT * m_kin.X_GB(c.slotAxleBox);
@@ -619,6 +635,7 @@ void Impl::build(const mbfile::ModelFile& f) {
     offsetOf.clear();
     jointMobod.clear();
     massive.clear();
+    kinNodes.clear();
     numFree = 0;
     // the parameter set's keys the model needs beyond its file (named in the error if missing)
     shared.g = shared.params.value("g_m_per_s2");
@@ -639,9 +656,30 @@ void Impl::build(const mbfile::ModelFile& f) {
     matter = std::make_unique<SimbodyMatterSubsystem>(*system);
     forces = std::make_unique<GeneralForceSubsystem>(*system);
 
+    // every mobilizer for bodyKinematics(), as it is made
+    using Kind = KinNode::Kind;
+    using Prescribed = KinNode::Prescribed;
+    auto node = [this](const MobilizedBody& mob, Kind kind, const Transform& X_PF,
+                       const Transform& X_BM,
+                       const Motion::Custom::Implementation* motion = nullptr,
+                       Prescribed prescribed = Prescribed::None) -> KinNode& {
+        KinNode n;
+        n.kind = kind;
+        n.mob = mob;
+        n.X_PF = X_PF;
+        n.X_MB = ~X_BM;
+        n.motion = motion;
+        n.prescribed = prescribed;
+        kinNodes.push_back(n);
+        return kinNodes.back();
+    };
     // Track frames.
     level = MobilizedBody::Planar(matter->updGround(), Body::Massless());
-    Motion::Custom(level, new PathMotion(&shared, matter.get(), level.getMobilizedBodyIndex()));
+    {
+        auto* pathMotion = new PathMotion(&shared, matter.get(), level.getMobilizedBodyIndex());
+        Motion::Custom(level, pathMotion);
+        node(level, Kind::Planar, Transform(), Transform(), pathMotion, Prescribed::Velocity);
+    }
     trackMobods.push_back(level);
     const Rotation zToX(Pi / 2, YAxis);  // F's z axis along the parent's x axis
     // Straight track (no curvature in the program): the local track frames are the centre frame
@@ -654,7 +692,10 @@ void Impl::build(const mbfile::ModelFile& f) {
         if (tf.x_m == 0 && (curved || canted)) {
             centreRoll =
                 MobilizedBody::Pin(level, Transform(zToX), Body::Massless(), Transform(zToX));
-            Motion::Custom(centreRoll, new RollMotion(&shared, 0.0));
+            auto* roll = new RollMotion(&shared, 0.0);
+            Motion::Custom(centreRoll, roll);
+            node(centreRoll, Kind::Pin, Transform(zToX), Transform(zToX), roll,
+                 Prescribed::Position);
             trackMobods.push_back(centreRoll);
         }
     }
@@ -669,10 +710,14 @@ void Impl::build(const mbfile::ModelFile& f) {
             continue;
         }
         MobilizedBody::Planar off(level, Body::Massless());
-        Motion::Custom(off, new OffsetMotion(&shared, tf.x_m));
+        auto* offset = new OffsetMotion(&shared, tf.x_m);
+        Motion::Custom(off, offset);
+        node(off, Kind::Planar, Transform(), Transform(), offset, Prescribed::Position);
         trackMobods.push_back(off);
         MobilizedBody::Pin roll(off, Transform(zToX), Body::Massless(), Transform(zToX));
-        Motion::Custom(roll, new RollMotion(&shared, tf.x_m));
+        auto* rolled = new RollMotion(&shared, tf.x_m);
+        Motion::Custom(roll, rolled);
+        node(roll, Kind::Pin, Transform(zToX), Transform(zToX), rolled, Prescribed::Position);
         trackMobods.push_back(roll);
         bodyOf[tf.link] = roll;
     }
@@ -745,6 +790,9 @@ void Impl::build(const mbfile::ModelFile& f) {
             mob = MobilizedBody::Custom(
                 parent, new TranslationPair(*matter, unit(j.axis), unit(chain[1]->axis)), X_PJ,
                 body, Transform());
+            KinNode& n = node(mob, Kind::TranslationPair, X_PJ, Transform());
+            n.a1 = unit(j.axis);
+            n.a2 = unit(chain[1]->axis);
         } else if (chain.size() > 1) {
             const Vec3 a1 = unit(chain[0]->axis), a2 = unit(chain[1]->axis), a3 = cross(a1, a2);
             Mat33 cols;
@@ -754,20 +802,26 @@ void Impl::build(const mbfile::ModelFile& f) {
                 cols(i, 2) = a3[i];
             }
             const Transform X_JF(Rotation(cols, true));
-            if (chain.size() == 2)
+            if (chain.size() == 2) {
                 mob = MobilizedBody::Universal(parent, X_PJ * X_JF, body, X_JF);
-            else
+                node(mob, Kind::Universal, X_PJ * X_JF, X_JF);
+            } else {
                 mob = MobilizedBody::Gimbal(parent, X_PJ * X_JF, body, X_JF);
+                node(mob, Kind::Gimbal, X_PJ * X_JF, X_JF);
+            }
         } else if (j.type == mbfile::JointType::Fixed) {
             mob = MobilizedBody::Weld(parent, X_PJ, body, Transform());
+            node(mob, Kind::Weld, X_PJ, Transform());
         } else {
             const UnitVec3 axis(toVec3(j.axis));
             if (j.type == mbfile::JointType::Revolute) {
                 const Transform X_JF(Rotation(axis, ZAxis));
                 mob = MobilizedBody::Pin(parent, X_PJ * X_JF, body, X_JF);
+                node(mob, Kind::Pin, X_PJ * X_JF, X_JF);
             } else {
                 const Transform X_JF(Rotation(axis, XAxis));
                 mob = MobilizedBody::Slider(parent, X_PJ * X_JF, body, X_JF);
+                node(mob, Kind::Slider, X_PJ * X_JF, X_JF);
             }
         }
         for (std::size_t k = 0; k < chain.size(); ++k) {
@@ -843,6 +897,23 @@ void Impl::build(const mbfile::ModelFile& f) {
     system->realizeTopology();
     state = system->getDefaultState();
     system->realizeModel(state);
+    // the mobilizers' places in the state, in body order (parents first)
+    for (KinNode& n : kinNodes) {
+        n.parent = n.mob.getParentMobilizedBody().getMobilizedBodyIndex();
+        n.q0 = n.mob.getFirstQIndex(state);
+        n.u0 = n.mob.getFirstUIndex(state);
+        n.n = n.mob.getNumU(state);
+        if (n.mob.getNumQ(state) != n.n)
+            throw std::logic_error("multibody model: a mobilizer with nq != nu");
+    }
+    std::sort(kinNodes.begin(), kinNodes.end(), [](const KinNode& a, const KinNode& b) {
+        return a.mob.getMobilizedBodyIndex() < b.mob.getMobilizedBodyIndex();
+    });
+    for (std::size_t i = 0; i < kinNodes.size(); ++i)
+        if (kinNodes[i].mob.getMobilizedBodyIndex() != static_cast<int>(i + 1))
+            throw std::logic_error("multibody model: a body without its mobilizer's kinematics");
+    kinX.assign(kinNodes.size() + 1, Transform());
+    kinV.assign(kinNodes.size() + 1, SpatialVec(Vec3(0), Vec3(0)));
 
     // The state: the file's coordinates in file order (a coordinate and its rate, or a spin
     // perturbation), then the Maxwell elements' damper displacements.
@@ -922,7 +993,7 @@ RelativeHeading Impl::headingOf(const CoordMap& c, double t) const {
     return relativeHeading(shared.program, t, c.yawOffsetX);
 }
 
-void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
+void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles, bool prescribe) {
     if (y.size() != layout.size())
         throw InputError(path, 0,
                          "a state of " + std::to_string(y.size()) + " values for a model of " +
@@ -947,7 +1018,79 @@ void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles) {
         Vector& z = forces->updZ(state);
         for (const MaxwellState& x : maxwell) z[x.zi] = y[x.state];
     }
-    system->prescribe(state);
+    if (prescribe) system->prescribe(state);
+}
+
+void Impl::bodyKinematics() const {
+    using Kind = KinNode::Kind;
+    const Vector& Q = state.getQ();
+    const Vector& U = state.getU();
+    kinX[0] = Transform();
+    kinV[0] = SpatialVec(Vec3(0), Vec3(0));
+    for (std::size_t i = 0; i < kinNodes.size(); ++i) {
+        const KinNode& n = kinNodes[i];
+        Real q[3] = {0, 0, 0}, u[3] = {0, 0, 0};
+        for (int k = 0; k < n.n; ++k) {
+            q[k] = Q[n.q0 + k];
+            u[k] = U[n.u0 + k];
+        }
+        // a track frame's q and u as System::prescribe() sets them (u = qdot for these kinds)
+        if (n.prescribed == KinNode::Prescribed::Position) {
+            n.motion->calcPrescribedPosition(state, n.n, q);
+            n.motion->calcPrescribedPositionDot(state, n.n, u);
+        } else if (n.prescribed == KinNode::Prescribed::Velocity) {
+            n.motion->calcPrescribedVelocity(state, n.n, u);
+        }
+        // X_FM and V_FM (M's angular velocity and its origin's velocity in F, F's axes)
+        Transform X_FM;
+        Vec3 w_FM(0), v_FM(0);
+        switch (n.kind) {
+            case Kind::Planar:
+                X_FM = Transform(Rotation(q[0], ZAxis), Vec3(q[1], q[2], 0));
+                w_FM = Vec3(0, 0, u[0]);
+                v_FM = Vec3(u[1], u[2], 0);
+                break;
+            case Kind::Pin:
+                X_FM = Transform(Rotation(q[0], ZAxis));
+                w_FM = Vec3(0, 0, u[0]);
+                break;
+            case Kind::Slider:
+                X_FM = Transform(Vec3(q[0], 0, 0));
+                v_FM = Vec3(u[0], 0, 0);
+                break;
+            case Kind::Universal: {  // body-fixed x then y, u = qdot
+                X_FM = Transform(Rotation(BodyRotationSequence, q[0], XAxis, q[1], YAxis));
+                const double s0 = std::sin(q[0]), c0 = std::cos(q[0]);
+                w_FM = Vec3(u[0], c0 * u[1], s0 * u[1]);
+                break;
+            }
+            case Kind::Gimbal: {  // body-fixed x, y, z, u = qdot
+                X_FM = Transform(
+                    Rotation(BodyRotationSequence, q[0], XAxis, q[1], YAxis, q[2], ZAxis));
+                const double s0 = std::sin(q[0]), c0 = std::cos(q[0]);
+                const double s1 = std::sin(q[1]), c1 = std::cos(q[1]);
+                w_FM =
+                    Vec3(u[0] + s1 * u[2], c0 * u[1] - s0 * c1 * u[2], s0 * u[1] + c0 * c1 * u[2]);
+                break;
+            }
+            case Kind::Weld:
+                break;
+            case Kind::TranslationPair:
+                X_FM = Transform(Vec3(q[0] * n.a1 + q[1] * n.a2));
+                v_FM = u[0] * n.a1 + u[1] * n.a2;
+                break;
+        }
+        const Transform& X_GP = kinX[static_cast<std::size_t>(n.parent)];
+        const SpatialVec& V_GP = kinV[static_cast<std::size_t>(n.parent)];
+        const Transform X_GF = X_GP * n.X_PF;
+        const Transform X_GM = X_GF * X_FM;
+        const Transform X_GB = X_GM * n.X_MB;
+        const Vec3 w_GB = V_GP[0] + X_GF.R() * w_FM;
+        // M's origin moves with the parent (F fixed in it) and by v_FM; B's origin with M
+        const Vec3 v_GM = V_GP[1] + V_GP[0] % (X_GM.p() - X_GP.p()) + X_GF.R() * v_FM;
+        kinX[i + 1] = X_GB;
+        kinV[i + 1] = SpatialVec(w_GB, v_GM + w_GB % (X_GB.p() - X_GM.p()));
+    }
 }
 
 void Impl::readDerivatives(StateVector& ydot) const {
@@ -1081,11 +1224,14 @@ void MultibodyModel::rhs(double t, const StateVector& y, StateVector& ydot) {
 
 void MultibodyModel::evaluateContacts(double t, const StateVector& y, ContactOutput& out) {
     checkWheelsetsInTable(t, y, m->layout, derailmentLimit_m(), &m->shared.program);
-    m->setState(t, y, true);
-    // The contact element's quantities need positions and velocities only (no Dynamics
-    // realization: that would evaluate every force element and the mass matrix factors).
-    m->system->realize(m->state, SimTK::Stage::Velocity);
-    if (m->shared.contactQuantities) m->shared.contactQuantities->evaluateQuantities(m->state);
+    // The contact element's quantities need the bodies' poses and velocities only: from the
+    // mobilizers' own kinematics (no Simbody realization: a Position and a Velocity realization
+    // cost about half a right-hand-side evaluation).
+    m->setState(t, y, true, false);
+    if (m->shared.contactQuantities) {
+        m->bodyKinematics();
+        m->shared.contactQuantities->evaluateQuantities(m->state, m->kinX, m->kinV);
+    }
     out = m->shared.lastContacts;
 }
 
