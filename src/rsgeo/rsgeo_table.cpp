@@ -296,8 +296,9 @@ RsgeoRow RsgeoTable::interpolate(double y_m, Interpolation method) const {
     }
     const std::size_t n = m_rows.size();
     // the cell from the grid step (its reciprocal: no division; the guards below make the index
-    // exact whatever the rounding)
-    std::size_t i = static_cast<std::size_t>(std::floor((y_m - y0) * m_invStep));
+    // exact whatever the rounding); y_m > y0, so the conversion's truncation is the floor (no
+    // library call)
+    std::size_t i = static_cast<std::size_t>((y_m - y0) * m_invStep);
     if (i > n - 2) i = n - 2;
     // Guard against rounding at a node: keep y within [y_i, y_i+1].
     while (i > 0 && y_m < m_rows[i].y_m) --i;

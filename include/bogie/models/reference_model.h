@@ -52,7 +52,8 @@ class ReferenceModel : public BogieModel {
     struct WheelsetTrack {
         OperatingPoint op;
         double alpha_rad = 0;
-        RailOffset rail[2];  ///< its left and right rail (irregularities; rates in m/s)
+        RailOffset rail[2];            ///< its left and right rail (irregularities; rates in m/s)
+        double cosSuperelevation = 1;  ///< cos(op.superelevation_rad), once per evaluation
     };
     void findWheelsetTracks(double t, WheelsetTrack (&w)[2]) const;
     /// evaluateContacts() on the wheelsets' tracks found already.

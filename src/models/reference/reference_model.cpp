@@ -41,14 +41,17 @@ constexpr int RIGHT = 1;
 void ReferenceModel::findWheelsetTracks(double t, WheelsetTrack (&w)[2]) const {
     const double b = m_p.b_m;
     if (!m_program.layout) {
+        // one cant for both wheelsets: its cosine once
         const OperatingPoint op = m_program.at(t);
-        w[0] = {op, b * op.curvature_per_m, {}};
-        w[1] = {op, -b * op.curvature_per_m, {}};
+        const double cosSE = std::cos(op.superelevation_rad);
+        w[0] = {op, b * op.curvature_per_m, {}, cosSE};
+        w[1] = {op, -b * op.curvature_per_m, {}, cosSE};
     } else {
         const double s = m_program.distance_m(t);
         const double th = m_program.layout->heading_rad(s);
-        w[0] = {m_program.at(t, b), m_program.layout->heading_rad(s + b) - th, {}};
-        w[1] = {m_program.at(t, -b), m_program.layout->heading_rad(s - b) - th, {}};
+        w[0] = {m_program.at(t, b), m_program.layout->heading_rad(s + b) - th, {}, 1};
+        w[1] = {m_program.at(t, -b), m_program.layout->heading_rad(s - b) - th, {}, 1};
+        for (WheelsetTrack& x : w) x.cosSuperelevation = std::cos(x.op.superelevation_rad);
     }
     if (m_program.irregularity)
         for (int k = 0; k < 2; ++k)
@@ -73,8 +76,7 @@ void ReferenceModel::findContactForces(const WheelsetTrack& track, const StateVe
     const double beta = front ? y[st::beta_f] : y[st::beta_r];
 
     const double v = op.speed_mps;
-    const double k = op.curvature_per_m;  // 1/R
-    const double phiSE = op.superelevation_rad;
+    const double k = op.curvature_per_m;   // 1/R
     const double alpha = track.alpha_rad;  // +-b/R (Appendix C, psi -> psi+alpha)
     const double Omega0 = v / p.r0_m;
     const double invV = 1.0 / v;  // the creepages' 1/v, one division
@@ -83,7 +85,7 @@ void ReferenceModel::findContactForces(const WheelsetTrack& track, const StateVe
     // the left wheel), on the wheel's vertical velocity zdot +- aw phidot over its rail
     const double cz = m_options.contactForces ? p.c_contact_N_s_per_m : 0.0;
     // each angle's sine and cosine once (the compiler may not merge repeated calls: errno)
-    const double cosSE = std::cos(phiSE);
+    const double cosSE = track.cosSuperelevation;
     // the wheelset roll's sine and cosine, for the contact angles in the track frame delta +- phi
     // (angle sums: one sine and cosine per wheelset instead of one per wheel)
     const double sinPhi = std::sin(phi), cosPhi = std::cos(phi);
