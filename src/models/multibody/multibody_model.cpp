@@ -244,13 +244,19 @@ class BodyKinematics {
     }
     /// The body point at ground point p_G.
     Vec3 stationAt(int i, const Vec3& p_G) const { return ~X_GB(i) * p_G; }
-    /// Force F_G (ground axes) at body point p_B.
-    void applyForce(int i, const Vec3& p_B, const Vec3& F_G,
-                    Vector_<SpatialVec>& bodyForces) const {
+    /// The body-force array's elements in memory (an element access of a Simbody Vector_ is a
+    /// bounds-checked library call).
+    static SpatialVec* elements(Vector_<SpatialVec>& bodyForces) {
+        if (!bodyForces.hasContiguousData())
+            throw std::logic_error("multibody model: Simbody's body forces are not contiguous");
+        return reinterpret_cast<SpatialVec*>(bodyForces.updContiguousScalarData());
+    }
+    /// Force F_G (ground axes) at body point p_B, into the body forces (elements()).
+    void applyForce(int i, const Vec3& p_B, const Vec3& F_G, SpatialVec* bodyForces) const {
         bodyForces[m_ix[static_cast<std::size_t>(i)]] += SpatialVec((R_GB(i) * p_B) % F_G, F_G);
     }
     /// Torque T_G (ground axes).
-    void applyTorque(int i, const Vec3& T_G, Vector_<SpatialVec>& bodyForces) const {
+    void applyTorque(int i, const Vec3& T_G, SpatialVec* bodyForces) const {
         bodyForces[m_ix[static_cast<std::size_t>(i)]][0] += T_G;
     }
 
@@ -341,8 +347,9 @@ class SuspensionForce : public Force::Custom::Implementation {
         if (m_numZ > 0) m_z0 = m_forces->allocateZ(s, Vector(m_numZ, 0.0));
     }
 
-    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
-                   Vector&) const override {
+    __attribute__((flatten)) void calcForce(const State& s, Vector_<SpatialVec>& forceVector,
+                                            Vector_<Vec3>&, Vector&) const override {
+        SpatialVec* const bodyForces = BodyKinematics::elements(forceVector);
         const bool loads = m_sh->options.staticLoads;
         ++m_sh->forceEvaluations;
         m_kin.read(s, true);
@@ -504,7 +511,7 @@ class WheelRailForce : public Force::Custom::Implementation, public ContactQuant
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                    Vector&) const override {
         m_kin.read(s, true);
-        evaluate(s, &bodyForces);
+        evaluate(s, BodyKinematics::elements(bodyForces));
     }
     void evaluateQuantities(const State& s) const override {
         m_kin.read(s, true);
@@ -520,7 +527,7 @@ class WheelRailForce : public Force::Custom::Implementation, public ContactQuant
   private:
     // The contact quantities at time s.getTime() of the body kinematics read into m_kin into
     // lastContacts and, given bodyForces, the forces applied to the wheelsets.
-    void evaluate(const State& s, Vector_<SpatialVec>* bodyForces) const {
+    __attribute__((flatten)) void evaluate(const State& s, SpatialVec* bodyForces) const {
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
         const RsgeoTable& table = *m_sh->table;
         const double limit = table.wheelsetLimit_m();
@@ -576,7 +583,7 @@ class WheelRailForce : public Force::Custom::Implementation, public ContactQuant
                 const double Fdamp =
                     m_sh->options.contactForces ? -m_sh->cContact_N_s_per_m * v[2] : 0.0;
                 const Vec3 F_T = Fc + N * n + Vec3(0, 0, Fdamp);
-                if (bodyForces) m_kin.applyForce(c.slotWheelset, stW, X_GT.R() * F_T, *bodyForces);
+                if (bodyForces) m_kin.applyForce(c.slotWheelset, stW, X_GT.R() * F_T, bodyForces);
                 WheelContactOutput& o =
                     m_sh->lastContacts[static_cast<std::size_t>(2 * c.index + side)];
                 o.Fx_N = Fc[0];
@@ -1021,7 +1028,7 @@ void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles, bool pr
     if (prescribe) system->prescribe(state);
 }
 
-void Impl::bodyKinematics() const {
+__attribute__((flatten)) void Impl::bodyKinematics() const {
     using Kind = KinNode::Kind;
     const Vector& Q = state.getQ();
     const Vector& U = state.getU();
