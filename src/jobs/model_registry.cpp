@@ -1,6 +1,9 @@
 #include "bogie/jobs/model_registry.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <mutex>
 
 #include "bogie/common/errors.h"
 #include "bogie/common/names.h"
@@ -111,13 +114,49 @@ TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrat
     return *holder;
 }
 
+std::shared_ptr<const RsgeoTable> sharedTable(const std::string& path) {
+    struct Entry {
+        std::string path;
+        std::uintmax_t size = 0;
+        std::filesystem::file_time_type mtime;
+        std::shared_ptr<const RsgeoTable> table;
+    };
+    static std::mutex mutex;
+    static std::vector<Entry> cache;  // most recent last
+    constexpr std::size_t kKept = 4;
+    std::error_code e1, e2;
+    const std::uintmax_t size = std::filesystem::file_size(path, e1);
+    const auto mtime = std::filesystem::last_write_time(path, e2);
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!e1 && !e2) {
+        for (auto it = cache.begin(); it != cache.end(); ++it) {
+            if (it->path == path && it->size == size && it->mtime == mtime) {
+                Entry hit = *it;
+                cache.erase(it);
+                cache.push_back(hit);
+                return hit.table;
+            }
+        }
+    }
+    // not cached (or not statable: read() names the problem)
+    auto table = std::make_shared<const RsgeoTable>(RsgeoTable::read(path));
+    if (!e1 && !e2) {
+        cache.erase(std::remove_if(cache.begin(), cache.end(),
+                                   [&](const Entry& x) { return x.path == path; }),
+                    cache.end());
+        if (cache.size() >= kKept) cache.erase(cache.begin());
+        cache.push_back({path, size, mtime, table});
+    }
+    return table;
+}
+
 ModelSetup buildModel(const Scenario& s, const std::string& modelOverride) {
     ModelSetup m;
     const ModelKind& kind = modelKind(modelOverride.empty() ? s.model : modelOverride);
     m.kind = kind.name;
     m.parameters = effectiveParameters(s);
     m.tablePath = resolveTablePath(s.table);
-    auto table = std::make_shared<RsgeoTable>(RsgeoTable::read(m.tablePath));
+    auto table = sharedTable(m.tablePath);
     m.warnings = table->warnings();
     m.table = table;
     const Interpolation interpolation =

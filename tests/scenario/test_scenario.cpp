@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #include "bogie/common/errors.h"
 #include "bogie/jobs/model_registry.h"
@@ -251,4 +253,29 @@ TEST(ParameterSets, BadFiles) {
                 HasSubstr("'mu' must be positive"));
     EXPECT_THAT(errorOf([&] { loadParameters("no-such-set"); }),
                 HasSubstr("corrected, dytsi-full-car, report"));
+}
+
+// The points of a sweep share one contact table per file (sharedTable): read once while the file
+// is unchanged, read again once it changes (its size or modification time), never a stale copy.
+// The table's content is checked by its interpolated row at y = 3 mm, the same either way.
+TEST(ModelRegistry, ContactTablesAreReadOncePerUnchangedFile) {
+    test::TempDir d;
+    const std::string path = d.file("table.dat");
+    std::filesystem::copy_file(BOGIE_SOURCE_DIR "/data/tables/report-equivalent.dat", path);
+    const Scenario s =
+        loadScenario(writeScenario(d, "speed_mps: 3\nend_time_s: 1\ntable: " + path + "\n"));
+    const ModelSetup a = buildModel(s), b = buildModel(s);
+    EXPECT_EQ(a.table.get(), b.table.get()) << "two models of one table file read it twice";
+    EXPECT_EQ(sharedTable(path).get(), a.table.get());
+    {
+        std::ofstream edit(path, std::ios::app);
+        edit << "# edited\n";
+    }
+    const auto reread = sharedTable(path);
+    EXPECT_NE(reread.get(), a.table.get()) << "a changed file was not read again";
+    const RsgeoRow r0 = a.table->interpolate(3e-3, Interpolation::Linear);
+    const RsgeoRow r1 = reread->interpolate(3e-3, Interpolation::Linear);
+    EXPECT_EQ(r0.r_m, r1.r_m);
+    EXPECT_EQ(r0.delta_rad, r1.delta_rad);
+    EXPECT_EQ(buildModel(s).table.get(), reread.get());
 }

@@ -80,4 +80,10 @@ TimeIntegrator& smoothFlowIntegrator(ModelSetup& m, std::unique_ptr<TimeIntegrat
 /// @throws InputError for unknown names or bad files.
 ModelSetup buildModel(const Scenario& scenario, const std::string& modelOverride = "");
 
+/// The contact table of file `path`, read once per process while the file is unchanged (its
+/// size and modification time): every point of a sweep shares one immutable table instead of
+/// parsing 3402 rows each (thread-safe; the last few tables are kept).
+/// @throws InputError as RsgeoTable::read.
+std::shared_ptr<const RsgeoTable> sharedTable(const std::string& path);
+
 }  // namespace bogie
