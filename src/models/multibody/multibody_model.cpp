@@ -17,6 +17,15 @@
 #include "model_file.h"
 #include "multibody_impl.h"
 
+// The hot evaluations below are flattened (every SimTK helper they call inlined: Debian's Simbody
+// headers leave small-matrix code out of line without NDEBUG), except in the sanitizer build,
+// where flattening makes this file take minutes to compile.
+#if defined(__SANITIZE_ADDRESS__)
+#define BOGIE_FLATTEN
+#else
+#define BOGIE_FLATTEN __attribute__((flatten))
+#endif
+
 namespace bogie {
 
 namespace mb {
@@ -347,8 +356,8 @@ class SuspensionForce : public Force::Custom::Implementation {
         if (m_numZ > 0) m_z0 = m_forces->allocateZ(s, Vector(m_numZ, 0.0));
     }
 
-    __attribute__((flatten)) void calcForce(const State& s, Vector_<SpatialVec>& forceVector,
-                                            Vector_<Vec3>&, Vector&) const override {
+    BOGIE_FLATTEN void calcForce(const State& s, Vector_<SpatialVec>& forceVector, Vector_<Vec3>&,
+                                 Vector&) const override {
         SpatialVec* const bodyForces = BodyKinematics::elements(forceVector);
         const bool loads = m_sh->options.staticLoads;
         ++m_sh->forceEvaluations;
@@ -527,7 +536,7 @@ class WheelRailForce : public Force::Custom::Implementation, public ContactQuant
   private:
     // The contact quantities at time s.getTime() of the body kinematics read into m_kin into
     // lastContacts and, given bodyForces, the forces applied to the wheelsets.
-    __attribute__((flatten)) void evaluate(const State& s, SpatialVec* bodyForces) const {
+    BOGIE_FLATTEN void evaluate(const State& s, SpatialVec* bodyForces) const {
         const TrackKinematics k = trackKinematics(m_sh->program, s.getTime());
         const RsgeoTable& table = *m_sh->table;
         const double limit = table.wheelsetLimit_m();
@@ -1028,7 +1037,17 @@ void Impl::setState(double t, const StateVector& y, bool zeroSpinAngles, bool pr
     if (prescribe) system->prescribe(state);
 }
 
-__attribute__((flatten)) void Impl::bodyKinematics() const {
+namespace {
+// Rotation by angle a about z, [c -s 0; s c 0; 0 0 1]: Simbody's Rotation(a, ZAxis) from its
+// matrix (inlined into a flattened function, that constructor's strided row views trip GCC's
+// -Warray-bounds under the sanitizer build)
+Rotation rotationAboutZ(double a) {
+    const double s = std::sin(a), c = std::cos(a);
+    return Rotation(Mat33(c, -s, 0, s, c, 0, 0, 0, 1), true);
+}
+}  // namespace
+
+BOGIE_FLATTEN void Impl::bodyKinematics() const {
     using Kind = KinNode::Kind;
     const Vector& Q = state.getQ();
     const Vector& U = state.getU();
@@ -1053,12 +1072,12 @@ __attribute__((flatten)) void Impl::bodyKinematics() const {
         Vec3 w_FM(0), v_FM(0);
         switch (n.kind) {
             case Kind::Planar:
-                X_FM = Transform(Rotation(q[0], ZAxis), Vec3(q[1], q[2], 0));
+                X_FM = Transform(rotationAboutZ(q[0]), Vec3(q[1], q[2], 0));
                 w_FM = Vec3(0, 0, u[0]);
                 v_FM = Vec3(u[1], u[2], 0);
                 break;
             case Kind::Pin:
-                X_FM = Transform(Rotation(q[0], ZAxis));
+                X_FM = Transform(rotationAboutZ(q[0]));
                 w_FM = Vec3(0, 0, u[0]);
                 break;
             case Kind::Slider:
