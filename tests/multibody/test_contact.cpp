@@ -265,8 +265,9 @@ TEST(MultibodyContact, OutputContactQuantitiesAreTheForceEvaluations) {
 // straight level track (the centre frame only), a canted curve (the centre roll pin, the local
 // frames' prescribed offsets on the arc and their rolls, radius and cant ramping so that the
 // prescribed rates are non-zero), the model with a Maxwell yaw damper, and the full car (Gimbal
-// frames, four wheelsets). Random states of typical magnitude (1 mm or 1 mrad; 1 cm/s or
-// 10 mrad/s; spin perturbations 0.1 rad/s) at t = 0.7 s. Tolerance: 1e-12 m and 1e-12 of the
+// frames, four wheelsets), and the clothoid of a track layout. Random states of typical magnitude
+// (1 mm or 1 mrad; 1 cm/s or 10 mrad/s; spin perturbations 0.1 rad/s) at t = 0.7 s (the
+// layout: 3 s). Tolerance: 1e-12 m and 1e-12 of the
 // rotation matrix entries, 1e-9 m/s and 1e-9 rad/s against speeds of 130 m/s and spin rates of
 // 280 rad/s (round-off; a wrong axis, sign or frame is off by 1e-6 or more).
 TEST(MultibodyContact, OwnBodyKinematicsAgreeWithSimbodysRealization) {
@@ -300,7 +301,7 @@ TEST(MultibodyContact, OwnBodyKinematicsAgreeWithSimbodysRealization) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1, 1);
     int compared = 0;
-    auto check = [&](const std::string& name, MultibodyModel& model) {
+    auto check = [&](const std::string& name, MultibodyModel& model, double t) {
         mb::Impl& m = multibodyImpl(model);
         for (int trial = 0; trial < 3; ++trial) {
             StateVector y(model.layout().size());
@@ -311,7 +312,6 @@ TEST(MultibodyContact, OwnBodyKinematicsAgreeWithSimbodysRealization) {
                                  : x.unit == "m"               ? 1e-3  // a damper displacement
                                                                : 0.1);               // a spin perturbation
             }
-            const double t = 0.7;
             m.setState(t, y, true, false);
             m.bodyKinematics();
             m.setState(t, y, true);
@@ -337,10 +337,17 @@ TEST(MultibodyContact, OwnBodyKinematicsAgreeWithSimbodysRealization) {
             }
         }
     };
-    for (Case& c : cases) check(c.name, *c.model);
+    for (Case& c : cases) check(c.name, *c.model, 0.7);
     auto* car = dynamic_cast<MultibodyModel*>(fullCar.model.get());
     ASSERT_NE(car, nullptr);
-    check("full car", *car);
+    check("full car", *car, 0.7);
+    // a layout: at 3 s the bogie is in the clothoid (front and rear frames at different
+    // curvature and cant, each local frame's pose from the layout)
+    ModelSetup entry = buildModel(
+        loadScenario(BOGIE_SOURCE_DIR "/examples/scenarios/curve-entry.yaml"), "simbody");
+    auto* onLayout = dynamic_cast<MultibodyModel*>(entry.model.get());
+    ASSERT_NE(onLayout, nullptr);
+    check("curve entry (layout)", *onLayout, 3.0);
     EXPECT_GT(compared, 100);
 }
 
