@@ -138,23 +138,20 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
         p.settle_s = r.tEnd_s;
         const StateLayout& layout = m.model->layout();
         const double t1 = r.tEnd_s, t0 = std::max(0.0, t1 - 1.0);  // the run's last second
-        {
-            const auto [a, i] = largestLateralSwing(rec, layout, t0, t1);
-            p.settlingAmplitude_m = a;
-            p.settlingCoordinate = layout.name(i);
-            p.settlingFrequency_Hz = crossingFrequency(rec.t, rec.series(i), t0, t1);
-            if (t0 > 0)
-                p.settlingAmplitudeBefore_m =
-                    largestLateralSwing(rec, layout, std::max(0.0, t0 - 1.0), t0).first;
-        }
+        // the largest lateral swing of the last second (amplitude, state index)
+        const auto [a, i] = largestLateralSwing(rec, layout, t0, t1);
+        p.settlingAmplitude_m = a;
+        p.settlingCoordinate = layout.name(i);
+        p.settlingFrequency_Hz = crossingFrequency(rec.t, rec.series(i), t0, t1);
+        if (t0 > 0)
+            p.settlingAmplitudeBefore_m =
+                largestLateralSwing(rec, layout, std::max(0.0, t0 - 1.0), t0).first;
         m.model->setProgram(constantProgram(s));
         try {
             p.equilibrium = findEquilibrium(*m.model, 0.0, r.finalState);
         } catch (const SolverError& e) {
             // Say what the settling run ended in: a persisting oscillation means there is no
             // stable steady state to converge to (a limit cycle, e.g. chatter at a contact jump).
-            const auto [a, i] = largestLateralSwing(rec, layout, t0, t1);
-            const auto q1 = rec.series(i);
             if (!(a > 1e-6)) throw;
             // ... or that the run left an unstable equilibrium and oscillates about it: Newton
             // once more from the state averaged over the last second (measured: R = 500 m,
@@ -176,13 +173,13 @@ EquilibriumPoint settleAndSolve(ModelSetup& m, const Scenario& s, const StateVec
                 }
             }
             if (!converged)
-                throw SolverError(std::string(e.what()) +
-                                  ". The settling run still oscillates at its end: " +
-                                  layout.name(i) + " +-" + fmt("%.3f", a * 1e3) + " mm at " +
-                                  fmt("%.1f", crossingFrequency(rec.t, q1, t0, t1)) + " Hz about " +
-                                  fmt("%.2f", average[i] * 1e3) +
-                                  " mm over the last second, so there is probably no stable steady "
-                                  "state here (a limit cycle)");
+                throw SolverError(
+                    std::string(e.what()) +
+                    ". The settling run still oscillates at its end: " + p.settlingCoordinate +
+                    " +-" + fmt("%.3f", a * 1e3) + " mm at " + fmt("%.1f", p.settlingFrequency_Hz) +
+                    " Hz about " + fmt("%.2f", average[i] * 1e3) +
+                    " mm over the last second, so there is probably no stable steady "
+                    "state here (a limit cycle)");
         }
     }
     const std::vector<Mode> modes =

@@ -55,7 +55,8 @@ struct KinNode {
     Kind kind = Kind::Weld;
     SimTK::MobilizedBody mob;
     SimTK::Transform X_PF, X_MB;
-    SimTK::Vec3 a1{0}, a2{0};  ///< TranslationPair: its two unit axes in F
+    /// TranslationPair: its implementation (owned by the system), whose X_FM(q) and H u are used
+    const SimTK::MobilizedBody::Custom::Implementation* custom = nullptr;
     Prescribed prescribed = Prescribed::None;
     const SimTK::Motion::Custom::Implementation* motion = nullptr;  ///< owned by the system
     int parent = 0;                                                 ///< MobilizedBodyIndex

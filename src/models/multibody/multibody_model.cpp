@@ -803,12 +803,9 @@ void Impl::build(const mbfile::ModelFile& f) {
         const Transform X_PJ = frameIn(j.parent) * urdfTransform(j.xyz_m, j.rpy_rad);
         MobilizedBody mob;
         if (chain.size() > 1 && j.type == mbfile::JointType::Prismatic) {
-            mob = MobilizedBody::Custom(
-                parent, new TranslationPair(*matter, unit(j.axis), unit(chain[1]->axis)), X_PJ,
-                body, Transform());
-            KinNode& n = node(mob, Kind::TranslationPair, X_PJ, Transform());
-            n.a1 = unit(j.axis);
-            n.a2 = unit(chain[1]->axis);
+            auto* pair = new TranslationPair(*matter, unit(j.axis), unit(chain[1]->axis));
+            mob = MobilizedBody::Custom(parent, pair, X_PJ, body, Transform());
+            node(mob, Kind::TranslationPair, X_PJ, Transform()).custom = pair;
         } else if (chain.size() > 1) {
             const Vec3 a1 = unit(chain[0]->axis), a2 = unit(chain[1]->axis), a3 = cross(a1, a2);
             Mat33 cols;
@@ -1101,9 +1098,9 @@ BOGIE_FLATTEN void Impl::bodyKinematics() const {
             }
             case Kind::Weld:
                 break;
-            case Kind::TranslationPair:
-                X_FM = Transform(Vec3(q[0] * n.a1 + q[1] * n.a2));
-                v_FM = u[0] * n.a1 + u[1] * n.a2;
+            case Kind::TranslationPair:  // the mobilizer's own X_FM(q) and V_FM = H u
+                X_FM = n.custom->calcMobilizerTransformFromQ(state, n.n, q);
+                v_FM = n.custom->multiplyByHMatrix(state, n.n, u)[1];
                 break;
         }
         const Transform& X_GP = kinX[static_cast<std::size_t>(n.parent)];

@@ -49,9 +49,11 @@ void ReferenceModel::findWheelsetTracks(double t, WheelsetTrack (&w)[2]) const {
     } else {
         const double s = m_program.distance_m(t);
         const double th = m_program.layout->heading_rad(s);
-        w[0] = {m_program.at(t, b), m_program.layout->heading_rad(s + b) - th, {}, 1};
-        w[1] = {m_program.at(t, -b), m_program.layout->heading_rad(s - b) - th, {}, 1};
-        for (WheelsetTrack& x : w) x.cosSuperelevation = std::cos(x.op.superelevation_rad);
+        auto track = [](const OperatingPoint& op, double alpha_rad) {
+            return WheelsetTrack{op, alpha_rad, {}, std::cos(op.superelevation_rad)};
+        };
+        w[0] = track(m_program.at(t, b), m_program.layout->heading_rad(s + b) - th);
+        w[1] = track(m_program.at(t, -b), m_program.layout->heading_rad(s - b) - th);
     }
     if (m_program.irregularity)
         for (int k = 0; k < 2; ++k)
